@@ -1,0 +1,203 @@
+#include "blocks/gaussian_process_error_model.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "blocks/context.h"
+#include "solvers/squared_exponential_gp.h"
+
+namespace idlearn {
+namespace {
+
+/// Preallocated scratch: one GP fit per joint, the shared distance matrix and point buffers.
+struct GpWorkspace final : BlockWorkspace {
+  GpWorkspace(int capacity, int num_joints, int input_dim)
+      : distances(capacity, capacity),
+        query_distances(capacity),
+        query(input_dim),
+        point(input_dim),
+        target(num_joints),
+        model_torque(num_joints) {
+    for (int j = 0; j < num_joints; ++j) gps.emplace_back(capacity);
+  }
+  std::vector<SquaredExponentialGp> gps;
+  Eigen::MatrixXd distances;
+  Eigen::VectorXd query_distances;
+  Eigen::VectorXd query;
+  Eigen::VectorXd point;
+  Eigen::VectorXd target;
+  Eigen::VectorXd model_torque;
+  std::unique_ptr<BlockWorkspace> model;
+};
+
+void Require(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument("GaussianProcessErrorModel: " + message);
+}
+
+}  // namespace
+
+GaussianProcessErrorModel::GaussianProcessErrorModel(std::shared_ptr<const InverseDynamicsModel> model,
+                                                     const Params& params, double period_sec)
+    : model_(std::move(model)), params_(params) {
+  Require(model_ != nullptr, "null inverse-dynamics model");
+  const int n = params_.window_size;
+  Require(n >= 2, "window_size must be >= 2, got " + std::to_string(n));
+  Require(params_.min_points >= 2 && params_.min_points <= n,
+          "min_points must be in [2, window_size=" + std::to_string(n) + "], got " + std::to_string(params_.min_points));
+  Require(params_.prediction_smoothing > 0.0 && params_.prediction_smoothing <= 1.0,
+          "prediction_smoothing (kappa) must be in (0, 1], got " + std::to_string(params_.prediction_smoothing));
+  ValidateHyperparameterUpdateSettings(params_.hyperparameters);
+  const auto& lo = params_.hyperparameters.lower;
+  const auto& hi = params_.hyperparameters.upper;
+  const auto& th = params_.initial;
+  Require(th.noise_std >= lo.noise_std && th.noise_std <= hi.noise_std && th.signal_std >= lo.signal_std &&
+              th.signal_std <= hi.signal_std && th.length_scale >= lo.length_scale && th.length_scale <= hi.length_scale,
+          "initial hyperparameters must lie within the bounds");
+
+  num_joints_ = model_->num_joints();
+  input_dim_ = 3 * num_joints_;
+  const int j = num_joints_;
+  q_ = DeclareInputPort("q", j);
+  qdot_ = DeclareInputPort("qdot", j);
+  qdd_desired_ = DeclareInputPort("qdd_desired", j);
+  qdd_actual_ = DeclareInputPort("qdd_actual", j);
+  tau_ = DeclareInputPort("tau", j);
+  DeclareOutputPort("psi", j, &GaussianProcessErrorModel::CalcPrediction, DependsOn::Inputs({q_, qdot_, qdd_desired_}));
+  window_inputs_ = DeclareDiscreteState("window_inputs", Eigen::VectorXd::Zero(input_dim_ * n));
+  window_targets_ = DeclareDiscreteState("window_targets", Eigen::VectorXd::Zero(n * j));
+  window_meta_ = DeclareDiscreteState("window_meta", Eigen::VectorXd::Zero(2));
+  Eigen::VectorXd theta(3 * j);
+  for (int k = 0; k < j; ++k) theta.segment<3>(3 * k) << th.noise_std, th.signal_std, th.length_scale;
+  theta_ = DeclareDiscreteState("theta", theta);
+  alpha_ = DeclareDiscreteState("alpha", Eigen::VectorXd::Zero(n * j));
+  psi_ = DeclareDiscreteState("psi", Eigen::VectorXd::Zero(j));
+  previous_ = DeclareDiscreteState("previous", Eigen::VectorXd::Zero(1 + 3 * j));
+  counters_ = DeclareDiscreteState("counters", Eigen::VectorXd::Zero(4));
+  DeclarePeriodicUpdate(period_sec, &GaussianProcessErrorModel::Update);
+}
+
+std::unique_ptr<BlockWorkspace> GaussianProcessErrorModel::MakeWorkspace() const {
+  auto workspace = std::make_unique<GpWorkspace>(params_.window_size, num_joints_, input_dim_);
+  workspace->model = model_->MakeWorkspace();
+  return workspace;
+}
+
+void GaussianProcessErrorModel::Predict(const BlockContext& context, double* psi) const {
+  auto& ws = context.workspace<GpWorkspace>();
+  const auto previous_psi = context.discrete_state(psi_);
+  const double kappa = params_.prediction_smoothing;
+  const int count = static_cast<int>(context.discrete_state(window_meta_)[0]);
+  const int j = num_joints_;
+  ws.query << context.input(q_), context.input(qdot_), context.input(qdd_desired_);
+  if (count < params_.min_points || !ws.query.allFinite()) {
+    // No trustworthy model yet (or an invalid query): the prediction decays with kappa toward 0.
+    for (int k = 0; k < j; ++k) psi[k] = count < params_.min_points ? (1.0 - kappa) * previous_psi[k] : previous_psi[k];
+    return;
+  }
+  const int n = params_.window_size;
+  const Eigen::Map<const Eigen::MatrixXd> inputs(context.discrete_state(window_inputs_).data(), input_dim_, n);
+  auto distances = ws.query_distances.head(count);
+  SquaredExponentialGp::ComputeSquaredDistancesToPoint(inputs.leftCols(count), ws.query, distances);
+  const auto theta = context.discrete_state(theta_);
+  const Eigen::Map<const Eigen::MatrixXd> alpha(context.discrete_state(alpha_).data(), n, j);
+  for (int k = 0; k < j; ++k) {
+    const double signal_variance = theta[3 * k + 1] * theta[3 * k + 1];
+    const double inverse_two_length_sq = 0.5 / (theta[3 * k + 2] * theta[3 * k + 2]);
+    double mean = 0.0;
+    for (int i = 0; i < count; ++i) mean += alpha(i, k) * std::exp(-distances[i] * inverse_two_length_sq);
+    psi[k] = (1.0 - kappa) * previous_psi[k] + kappa * signal_variance * mean;
+  }
+}
+
+void GaussianProcessErrorModel::CalcPrediction(const BlockContext& context, VectorView psi) const {
+  Predict(context, psi.data());
+}
+
+void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValues& next) const {
+  auto& ws = context.workspace<GpWorkspace>();
+  const int j = num_joints_;
+  const int n = params_.window_size;
+  Predict(context, next.get(psi_).data());
+
+  VectorView counters = next.get(counters_);
+  VectorView meta = next.get(window_meta_);
+  const auto previous = context.discrete_state(previous_);
+  bool ingested = false;
+  if (previous[0] != 0.0) {
+    // Algorithm 1, line 6: the point of the previous tick, now that its acceleration is known.
+    const auto q = previous.segment(1, j);
+    const auto qdot = previous.segment(1 + j, j);
+    const auto tau = previous.segment(1 + 2 * j, j);
+    const auto qdd_actual = context.input(qdd_actual_);
+    ws.point << q, qdot, qdd_actual;
+    model_->CalcTorque(q, qdot, qdd_actual, ws.model_torque, ws.model.get());
+    ws.target = tau - ws.model_torque;
+    if (ws.point.allFinite() && ws.target.allFinite()) {
+      const int slot = static_cast<int>(meta[1]);
+      Eigen::Map<Eigen::MatrixXd>(next.get(window_inputs_).data(), input_dim_, n).col(slot) = ws.point;
+      Eigen::Map<Eigen::MatrixXd> targets(next.get(window_targets_).data(), n, j);
+      targets.row(slot) = ws.target.transpose();
+      meta[0] = std::min<double>(meta[0] + 1.0, n);
+      meta[1] = (slot + 1) % n;
+      ingested = true;
+    } else {
+      counters[0] += 1.0;
+    }
+  }
+
+  const int count = static_cast<int>(meta[0]);
+  if (ingested && count >= 2) {
+    // Algorithm 1, line 7: warm-started hyperparameter step, epsilon smoothing, likelihood acceptance.
+    const Eigen::Map<const Eigen::MatrixXd> inputs(next.get(window_inputs_).data(), input_dim_, n);
+    const Eigen::Map<const Eigen::MatrixXd> targets(next.get(window_targets_).data(), n, j);
+    auto distances = ws.distances.topLeftCorner(count, count);
+    SquaredExponentialGp::ComputeSquaredDistances(inputs.leftCols(count), distances);
+    VectorView theta = next.get(theta_);
+    Eigen::Map<Eigen::MatrixXd> alpha(next.get(alpha_).data(), n, j);
+    for (int k = 0; k < j; ++k) {
+      GpHyperparameters smoothed{theta[3 * k], theta[3 * k + 1], theta[3 * k + 2]};
+      SquaredExponentialGp& gp = ws.gps[k];
+      const std::int64_t jitter_before = gp.jitter_recoveries();
+      const HyperparameterUpdateResult result =
+          UpdateSmoothedHyperparameters(distances, targets.col(k).head(count), params_.hyperparameters, &smoothed, &gp);
+      counters[1] += static_cast<double>(gp.jitter_recoveries() - jitter_before);
+      if (params_.hyperparameters.gradient_steps > 0) counters[result.accepted ? 2 : 3] += 1.0;
+      theta.segment<3>(3 * k) << smoothed.noise_std, smoothed.signal_std, smoothed.length_scale;
+      alpha.col(k).setZero();
+      if (gp.size() == count) alpha.col(k).head(count) = gp.alpha();
+    }
+  }
+
+  VectorView stored = next.get(previous_);
+  const auto q = context.input(q_);
+  const auto qdot = context.input(qdot_);
+  const auto tau = context.input(tau_);
+  stored.segment(1, j) = q;
+  stored.segment(1 + j, j) = qdot;
+  stored.segment(1 + 2 * j, j) = tau;
+  stored[0] = 1.0;
+}
+
+std::int64_t GaussianProcessErrorModel::RejectedSamples(const Context& context) const {
+  return static_cast<std::int64_t>(context.discrete_state(*this, counters_)[0]);
+}
+std::int64_t GaussianProcessErrorModel::JitterRecoveries(const Context& context) const {
+  return static_cast<std::int64_t>(context.discrete_state(*this, counters_)[1]);
+}
+std::int64_t GaussianProcessErrorModel::AcceptedUpdates(const Context& context) const {
+  return static_cast<std::int64_t>(context.discrete_state(*this, counters_)[2]);
+}
+std::int64_t GaussianProcessErrorModel::RejectedUpdates(const Context& context) const {
+  return static_cast<std::int64_t>(context.discrete_state(*this, counters_)[3]);
+}
+GpHyperparameters GaussianProcessErrorModel::Hyperparameters(const Context& context, int joint) const {
+  const auto theta = context.discrete_state(*this, theta_);
+  return {theta[3 * joint], theta[3 * joint + 1], theta[3 * joint + 2]};
+}
+int GaussianProcessErrorModel::WindowCount(const Context& context) const {
+  return static_cast<int>(context.discrete_state(*this, window_meta_)[0]);
+}
+
+}  // namespace idlearn

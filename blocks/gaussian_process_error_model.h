@@ -1,0 +1,85 @@
+#pragma once
+/// @file
+/// The drifting sliding-window GP that learns the rigid-body model's torque error (Section III,
+/// Algorithm 1 lines 2, 6 and 7).
+
+#include <cstdint>
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "blocks/block.h"
+#include "blocks/inverse_dynamics_model.h"
+#include "solvers/gp_hyperparameters.h"
+#include "solvers/hyperparameter_update.h"
+
+namespace idlearn {
+
+/// One zero-mean squared-exponential GP per joint on a window of the N latest points
+///   x = (q, qdot, qdd_a) (3 J inputs),   y = tau - tau_rbd(q, qdot, qdd_a)   (Algorithm 1, line 6),
+/// with hyperparameters theta = (sigma_y, sigma_f, lambda) per joint, smoothed and accepted only if the
+/// log likelihood rose (Section III-B), and the kappa-smoothed prediction at (q, qdot, qdd_desired):
+///   Psi[k] = (1 - kappa) Psi[k-1] + kappa f(q[k], qdot[k], qdd_d[k]).
+///
+/// Inputs: "q", "qdot", "qdd_desired" (this tick), "qdd_actual" (the previous tick's actual
+/// acceleration, from the finite-difference estimator) and "tau" (the torque applied this tick).
+/// Output "psi" [torque units] reads q, qdot and qdd_desired only, so feeding it into the torque that
+/// comes back on "tau" is no algebraic loop.
+///
+/// Timing within the sampled loop (documented in docs/paper_to_code.md): the update at tick k forms the
+/// point of tick k-1 (its acceleration is measurable only now), slides the window, takes the
+/// hyperparameter step and refits; the output at tick k predicts with the model fitted at tick k-1,
+/// whose newest point is from tick k-2.
+///
+/// A point with a non-finite value is rejected and counted (RejectedSamples), never ingested; a kernel
+/// matrix that needs diagonal jitter to factorise is counted (JitterRecoveries).
+class GaussianProcessErrorModel final : public Block {
+ public:
+  /// Configuration; ranges are checked by the constructor.
+  struct Params {
+    int window_size = 50;                   ///< N >= 2 points
+    int min_points = 50;                    ///< points needed before predicting, in [2, N]
+    double prediction_smoothing = 0.1;      ///< kappa in (0, 1]
+    HyperparameterUpdateSettings hyperparameters;  ///< epsilon, steps, step size, bounds
+    GpHyperparameters initial{1.0, 3.0, 1.0};      ///< theta at t = 0 (within the bounds)
+  };
+
+  /// `model` is the approximate model whose error is learned. Throws std::invalid_argument naming the
+  /// parameter and its allowed range.
+  GaussianProcessErrorModel(std::shared_ptr<const InverseDynamicsModel> model, const Params& params, double period_sec);
+
+  std::unique_ptr<BlockWorkspace> MakeWorkspace() const override;
+
+  std::int64_t RejectedSamples(const Context& context) const;
+  std::int64_t JitterRecoveries(const Context& context) const;
+  /// Hyperparameter updates accepted / rejected by the log-likelihood rule so far.
+  std::int64_t AcceptedUpdates(const Context& context) const;
+  std::int64_t RejectedUpdates(const Context& context) const;
+  /// Current smoothed hyperparameters of joint `joint`.
+  GpHyperparameters Hyperparameters(const Context& context, int joint) const;
+  /// Points currently in the window.
+  int WindowCount(const Context& context) const;
+  const Params& params() const { return params_; }
+
+ private:
+  void CalcPrediction(const BlockContext& context, VectorView psi) const;
+  void Update(const BlockContext& context, DiscreteValues& next) const;
+  /// Writes this tick's smoothed prediction Psi[k] (state unchanged).
+  void Predict(const BlockContext& context, double* psi) const;
+
+  std::shared_ptr<const InverseDynamicsModel> model_;
+  Params params_;
+  int num_joints_;
+  int input_dim_;
+  InputPort q_, qdot_, qdd_desired_, qdd_actual_, tau_;
+  DiscreteStateIndex window_inputs_;   // input_dim x N, column-major ring buffer
+  DiscreteStateIndex window_targets_;  // N x J, column j = targets of joint j
+  DiscreteStateIndex window_meta_;     // [count, next slot]
+  DiscreteStateIndex theta_;           // 3 x J: sigma_y, sigma_f, lambda
+  DiscreteStateIndex alpha_;           // N x J
+  DiscreteStateIndex psi_;             // J
+  DiscreteStateIndex previous_;        // [has previous, q (J), qdot (J), tau (J)]
+  DiscreteStateIndex counters_;        // [rejected samples, jitter recoveries, accepted, rejected updates]
+};
+
+}  // namespace idlearn

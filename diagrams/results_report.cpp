@@ -1,0 +1,148 @@
+#include "diagrams/results_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "diagrams/config_loader.h"
+
+namespace idlearn {
+namespace {
+
+/// The paper's Table I (position tracking error; noise level -> {no GP, GP}).
+const std::map<double, std::pair<double, double>> kPaperTableOne = {
+    {1e-2, {0.058, 0.058}}, {1e-3, {0.056, 0.037}}, {1e-4, {0.057, 0.018}}, {1e-5, {0.057, 0.018}}};
+
+struct Mean {
+  double sum = 0.0;
+  int count = 0;
+  void Add(double v) {
+    sum += v;
+    ++count;
+  }
+  double value() const { return count ? sum / count : std::nan(""); }
+};
+
+std::string Number(double v, int digits = 4) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : std::string("-");
+}
+
+}  // namespace
+
+std::string SummaryJson(const ScenarioFile& file, const std::vector<RunResult>& results, double total_wall_seconds) {
+  nlohmann::ordered_json root;
+  root["scenario"] = file.name;
+  root["wall_seconds"] = total_wall_seconds;
+  nlohmann::ordered_json config;
+  for (const auto& [key, value] : FlattenConfig(file.base)) config[key] = value;
+  root["config"] = config;
+  nlohmann::ordered_json runs = nlohmann::ordered_json::array();
+  for (const RunResult& r : results) {
+    nlohmann::ordered_json run;
+    run["variant"] = VariantName(r.config.variant);
+    run["learning_rate"] = r.config.learning_rate;
+    run["noise_std"] = r.config.noise_std;
+    run["seed"] = r.config.seed;
+    run["tracking_error_position"] = r.tracking_error_position;
+    run["tracking_error_acceleration"] = r.tracking_error_acceleration;
+    run["max_abs_position_error"] = r.max_abs_position_error;
+    run["mean_abs_offset"] = r.mean_abs_offset;
+    run["mean_abs_gp_feedforward"] = r.mean_abs_gp_feedforward;
+    run["rejected_samples"] = r.rejected_samples;
+    run["jitter_recoveries"] = r.jitter_recoveries;
+    run["accepted_hyperparameter_updates"] = r.accepted_hyperparameter_updates;
+    run["rejected_hyperparameter_updates"] = r.rejected_hyperparameter_updates;
+    run["ticks"] = r.ticks;
+    run["integrator_steps"] = r.integrator_steps;
+    run["tick_median_us"] = r.tick_median_us;
+    run["tick_p99_us"] = r.tick_p99_us;
+    run["tick_max_us"] = r.tick_max_us;
+    run["wall_seconds"] = r.wall_seconds;
+    runs.push_back(run);
+  }
+  root["runs"] = runs;
+  return root.dump(2) + "\n";
+}
+
+std::string TableMarkdown(const ScenarioFile& file, const std::vector<RunResult>& results) {
+  std::string out = fmt::format("# {}\n\n", file.name);
+  std::set<double> noises, rates;
+  std::map<std::pair<double, int>, Mean> error, offset;  // (noise, variant) -> mean over rates and seeds
+  std::map<std::pair<double, int>, Mean> error_by_rate, offset_by_rate;  // (rate, variant), noise <= 1e-3
+  for (const RunResult& r : results) {
+    const int v = static_cast<int>(r.config.variant);
+    noises.insert(r.config.noise_std);
+    rates.insert(r.config.learning_rate);
+    error[{r.config.noise_std, v}].Add(r.tracking_error_position);
+    offset[{r.config.noise_std, v}].Add(r.mean_abs_offset);
+    if (r.config.noise_std <= 1e-3 * (1 + 1e-9)) {
+      error_by_rate[{r.config.learning_rate, v}].Add(r.tracking_error_position);
+      offset_by_rate[{r.config.learning_rate, v}].Add(r.mean_abs_offset);
+    }
+  }
+  const int kConst = static_cast<int>(ControllerVariant::kConst);
+  const int kGp = static_cast<int>(ControllerVariant::kGpConst);
+
+  out += "## Table I: position tracking error [m], mean over learning rates and seeds\n\n";
+  out += "| noise level | CONST (ours) | GP+CONST (ours) | ratio GP/CONST | paper: no GP | paper: GP | paper ratio |\n";
+  out += "|---|---|---|---|---|---|---|\n";
+  for (auto it = noises.rbegin(); it != noises.rend(); ++it) {
+    const double noise = *it;
+    const double c = error[{noise, kConst}].value();
+    const double g = error[{noise, kGp}].value();
+    std::string paper_c = "-", paper_g = "-", paper_ratio = "-";
+    for (const auto& [level, values] : kPaperTableOne) {
+      if (std::abs(level - noise) <= 1e-9 * level) {
+        paper_c = Number(values.first, 3);
+        paper_g = Number(values.second, 3);
+        paper_ratio = Number(values.second / values.first, 2);
+      }
+    }
+    out += fmt::format("| {:g} | {} | {} | {} | {} | {} | {} |\n", noise, Number(c), Number(g), Number(g / c, 3),
+                       paper_c, paper_g, paper_ratio);
+  }
+
+  out += "\n## Fig. 2 data: per learning rate, mean over noise levels <= 1e-3 and seeds\n\n";
+  out += "| learning rate | error CONST [m] | error GP+CONST [m] | mean abs w CONST [N] | mean abs w GP+CONST [N] | drop of mean abs w |\n";
+  out += "|---|---|---|---|---|---|\n";
+  for (double rate : rates) {
+    const double wc = offset_by_rate[{rate, kConst}].value();
+    const double wg = offset_by_rate[{rate, kGp}].value();
+    out += fmt::format("| {:g} | {} | {} | {} | {} | {} |\n", rate, Number(error_by_rate[{rate, kConst}].value()),
+                       Number(error_by_rate[{rate, kGp}].value()), Number(wc), Number(wg),
+                       std::isfinite(wc) && std::isfinite(wg) ? fmt::format("{:.1f}%", 100.0 * (1.0 - wg / wc)) : "-");
+  }
+
+  out += "\n## Mean abs w [N] per noise level\n\n| noise level | CONST | GP+CONST |\n|---|---|---|\n";
+  for (auto it = noises.rbegin(); it != noises.rend(); ++it) {
+    out += fmt::format("| {:g} | {} | {} |\n", *it, Number(offset[{*it, kConst}].value()),
+                       Number(offset[{*it, kGp}].value()));
+  }
+  return out;
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& content) {
+  const std::string temporary = path + ".partial";
+  {
+    std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
+    if (!stream) throw std::runtime_error("cannot write '" + temporary + "'");
+    stream << content;
+    stream.flush();
+    if (!stream) {
+      std::remove(temporary.c_str());
+      throw std::runtime_error("cannot write '" + temporary + "'");
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    throw std::runtime_error("cannot rename '" + temporary + "' to '" + path + "'");
+  }
+}
+
+}  // namespace idlearn

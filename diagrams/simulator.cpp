@@ -1,0 +1,68 @@
+#include "diagrams/simulator.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace idlearn {
+
+Simulator::Simulator(const Diagram& diagram, SimulatorOptions options)
+    : diagram_(diagram),
+      options_(options),
+      tick_period_sec_(options.tick_period_sec > 0.0 ? options.tick_period_sec : diagram.tick_period_sec()),
+      context_(diagram.CreateContext()) {
+  if (!(tick_period_sec_ > 0.0)) {
+    throw std::invalid_argument(
+        "Simulator: no tick period; the diagram has no periodic update, so set SimulatorOptions::tick_period_sec > 0");
+  }
+}
+
+Simulator::~Simulator() = default;
+
+void Simulator::Initialize() {
+  tick_ = 0;
+  context_->SetTick(0, 0.0);
+  const int n = diagram_.continuous_state_size();
+  state_.assign(context_->continuous(), context_->continuous() + n);
+  if (n > 0) {
+    Context* context = context_.get();
+    const Diagram* diagram = &diagram_;
+    integrator_ = MakeOdeIntegrator(
+        n,
+        [context, diagram](double, const double* x, double* xdot) {
+          diagram->CalcTimeDerivatives(*context, x, xdot);
+          return true;
+        },
+        options_.integrator);
+  }
+  initialized_ = true;
+}
+
+void Simulator::Step() {
+  if (!initialized_) throw std::logic_error("Simulator::Step() before Initialize()");
+  const double t = static_cast<double>(tick_) * tick_period_sec_;
+  context_->SetTick(tick_, t);
+  diagram_.EvaluateOutputs(*context_);
+  for (const Monitor& monitor : monitors_) monitor(*context_);
+  diagram_.ApplyDiscreteUpdates(*context_);
+  ++tick_;
+  const double t_next = static_cast<double>(tick_) * tick_period_sec_;
+  if (integrator_) {
+    double* x = state_.data();
+    std::copy(context_->continuous(), context_->continuous() + state_.size(), x);
+    integrator_->Reset(t, x);
+    integrator_->IntegrateTo(t_next, x);
+    std::copy(x, x + state_.size(), context_->continuous());
+  }
+  context_->SetTick(tick_, t_next);
+}
+
+void Simulator::AdvanceTo(double t_sec) {
+  const std::int64_t last = static_cast<std::int64_t>(std::ceil(t_sec / tick_period_sec_ - 1e-9));
+  while (tick_ < last) Step();
+}
+
+IntegratorStatistics Simulator::integrator_statistics() const {
+  return integrator_ ? integrator_->statistics() : IntegratorStatistics{};
+}
+
+}  // namespace idlearn

@@ -1,0 +1,91 @@
+#pragma once
+/// @file
+/// Generic block with continuous state (q, u) wrapping a Simbody multibody system (no Simbody headers).
+///
+/// Friction: optional JointFriction per plant, f(u) = b u + (Fc + (Fs - Fc) exp(-(u/vs)^2)) tanh(u/v_eps)
+/// per mobility, subtracted from the input: the system is driven by tau - f(u). Units per joint: N and
+/// m/s (prismatic; b in N s/m) or N m and rad/s (revolute; b in N m s/rad). See plants/joint_friction.h.
+
+#include <memory>
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "blocks/block.h"
+#include "blocks/context.h"
+#include "plants/joint_friction.h"
+
+namespace idlearn {
+
+struct SimbodyModel;  // plants/simbody_model.h, visible only to plants/*.cpp
+
+/// A Simbody plant as a block. Continuous state x = (q, u), size 2n for n mobilities, with qdot = u
+/// (only joints whose generalized speeds are the coordinate rates: pin, slider, ...).
+/// Input "tau" (n): generalized forces (N or N m) held over each tick. Outputs "q" (n) and "qdot" (n):
+/// the current positions and velocities; they read no input (DependsOn::Nothing()), so the plant breaks
+/// algebraic loops. Derivatives: (u, udot) with M(q) udot + c(q, u) + g(q) = tau - f(u).
+///
+/// Concrete plants (PlanarPointMassPlant, ...) build a SimbodyModel in their .cpp and pass it to the
+/// protected constructor; Simbody types never appear in public headers. Each Context gets its own
+/// SimTK::State (in the block's workspace) that is updated in place, never copied per call.
+class SimbodyPlant : public Block {
+ public:
+  ~SimbodyPlant() override;
+
+  /// Number of mobilities n (= number of q = number of u).
+  int num_mobilities() const { return num_mobilities_; }
+  InputPort tau_input() const { return tau_; }
+  OutputPort q_output() const { return q_; }
+  OutputPort qdot_output() const { return qdot_; }
+  /// The friction subtracted from tau, or nullptr if the plant has none.
+  const JointFriction* friction() const { return friction_ ? &*friction_ : nullptr; }
+
+  /// The Simbody system's default state (q, u), size 2n (also the block's default continuous state).
+  Eigen::VectorXd DefaultState() const;
+  /// Sets q (m or rad, size n) and u (m/s or rad/s, size n) of this plant in `context`.
+  /// Throws std::invalid_argument on a size mismatch or a foreign Context.
+  void SetState(Context& context, const Eigen::Ref<const Eigen::VectorXd>& q,
+                const Eigen::Ref<const Eigen::VectorXd>& u) const;
+  /// Sets only q (size n), keeping u. Throws std::invalid_argument on a size mismatch.
+  void SetPositions(Context& context, const Eigen::Ref<const Eigen::VectorXd>& q) const;
+  /// Sets only u (size n), keeping q. Throws std::invalid_argument on a size mismatch.
+  void SetVelocities(Context& context, const Eigen::Ref<const Eigen::VectorXd>& u) const;
+  /// Current q of this plant in `context` (a view into the Context).
+  ConstVectorView GetPositions(const Context& context) const;
+  /// Current u (= qdot) of this plant in `context` (a view into the Context).
+  ConstVectorView GetVelocities(const Context& context) const;
+
+  /// Simbody's mass matrix M(q) (n x n, kg or kg m^2). Copies a State: allocates, costs tens of
+  /// microseconds; for tests and setup, not for the control loop. Throws std::invalid_argument if
+  /// q.size() != n.
+  Eigen::MatrixXd CalcMassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+
+  /// One SimTK::State per Context, created from the system's default state.
+  std::unique_ptr<BlockWorkspace> MakeWorkspace() const override;
+  /// Writes (u, udot) for the state in `context` and the held input tau: sets q and u into the
+  /// workspace State in place, applies tau - f(u) as mobility forces and realizes Acceleration.
+  /// Allocation-free after the first call on a workspace.
+  void CalcTimeDerivatives(const BlockContext& context, VectorView derivatives) const override;
+
+ protected:
+  /// Takes ownership of `model` (bodies and force elements already added) and realizes its topology.
+  /// `friction`, if given, is applied to every mobility (shared coefficients or exactly n per-joint
+  /// sets). Throws std::invalid_argument if the system has no mobilities, constraints, auxiliary
+  /// continuous state (z), nq != nu, a mobilizer with qdot != u (N(q) != I checked at the default and
+  /// two further configurations), or a per-joint friction list of the wrong size.
+  SimbodyPlant(std::unique_ptr<SimbodyModel> model, std::optional<JointFriction> friction);
+
+ private:
+  void CalcPositions(const BlockContext& context, VectorView q) const;
+  void CalcVelocities(const BlockContext& context, VectorView qdot) const;
+
+  std::unique_ptr<const SimbodyModel> model_;
+  std::optional<JointFriction> friction_;
+  int num_mobilities_ = 0;
+  Eigen::VectorXd default_state_;
+  InputPort tau_;
+  OutputPort q_;
+  OutputPort qdot_;
+};
+
+}  // namespace idlearn

@@ -1,0 +1,266 @@
+#include "solvers/squared_exponential_gp.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace idlearn {
+namespace {
+
+constexpr double kLogTwoPi = 1.8378770664093454835606594728112;  // log(2 pi)
+constexpr double kInitialRelativeJitter = 1e-10;                   // times trace(K) / n
+constexpr double kJitterGrowth = 10.0;
+constexpr int kJitterAttempts = 7;  // 1e-10 ... 1e-4 times trace(K) / n
+
+bool IsPositiveFinite(double value) { return std::isfinite(value) && value > 0.0; }
+
+/// In-place left-looking Cholesky factorisation of the lower triangle of `a` (upper part untouched).
+/// Returns false if a pivot is not positive and finite.
+bool CholeskyInPlace(Eigen::Ref<Eigen::MatrixXd> a) {
+  const Eigen::Index n = a.rows();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const Eigen::Index below = n - j;
+    if (j > 0) {
+      a.col(j).tail(below).noalias() -= a.block(j, 0, below, j) * a.row(j).head(j).transpose();
+    }
+    const double pivot = a(j, j);
+    if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
+    const double diagonal = std::sqrt(pivot);
+    a(j, j) = diagonal;
+    a.col(j).tail(below - 1) *= 1.0 / diagonal;
+  }
+  return true;
+}
+
+std::string Dimensions(Eigen::Index rows, Eigen::Index cols) {
+  return std::to_string(rows) + " x " + std::to_string(cols);
+}
+
+}  // namespace
+
+SquaredExponentialGp::SquaredExponentialGp(int capacity) : capacity_(capacity) {
+  if (capacity < 1) {
+    throw std::invalid_argument("SquaredExponentialGp: capacity must be >= 1, got " + std::to_string(capacity));
+  }
+  for (FitSlot& slot : slots_) {
+    slot.factor = Eigen::MatrixXd::Zero(capacity, capacity);
+    slot.length_scale_derivative = Eigen::MatrixXd::Zero(capacity, capacity);
+    slot.alpha = Eigen::VectorXd::Zero(capacity);
+    slot.log_marginal_likelihood = -std::numeric_limits<double>::infinity();
+  }
+  inverse_factor_ = Eigen::MatrixXd::Zero(capacity, capacity);
+  scratch_ = Eigen::VectorXd::Zero(capacity);
+}
+
+void SquaredExponentialGp::ComputeSquaredDistances(const Eigen::Ref<const Eigen::MatrixXd>& inputs,
+                                                   Eigen::Ref<Eigen::MatrixXd> out) {
+  const Eigen::Index n = inputs.cols();
+  if (out.rows() != n || out.cols() != n) {
+    throw std::invalid_argument("SquaredExponentialGp::ComputeSquaredDistances: out must be " +
+                                Dimensions(n, n) + ", got " + Dimensions(out.rows(), out.cols()));
+  }
+  const Eigen::Index dimension = inputs.rows();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    out(j, j) = 0.0;
+    const double* xj = inputs.col(j).data();
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      const double* xi = inputs.col(i).data();
+      double sum = 0.0;
+      for (Eigen::Index k = 0; k < dimension; ++k) {
+        const double difference = xi[k] - xj[k];
+        sum += difference * difference;
+      }
+      out(i, j) = sum;
+      out(j, i) = sum;
+    }
+  }
+}
+
+void SquaredExponentialGp::ComputeSquaredDistancesToPoint(const Eigen::Ref<const Eigen::MatrixXd>& inputs,
+                                                          const Eigen::Ref<const Eigen::VectorXd>& query,
+                                                          Eigen::Ref<Eigen::VectorXd> out) {
+  if (query.size() != inputs.rows() || out.size() != inputs.cols()) {
+    throw std::invalid_argument("SquaredExponentialGp::ComputeSquaredDistancesToPoint: inputs are " +
+                                Dimensions(inputs.rows(), inputs.cols()) + ", so query must have size " +
+                                std::to_string(inputs.rows()) + " (got " + std::to_string(query.size()) +
+                                ") and out size " + std::to_string(inputs.cols()) + " (got " +
+                                std::to_string(out.size()) + ")");
+  }
+  for (Eigen::Index i = 0; i < inputs.cols(); ++i) out(i) = (inputs.col(i) - query).squaredNorm();
+}
+
+void SquaredExponentialGp::FormKernel(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances, double jitter,
+                                      FitSlot& slot) {
+  const Eigen::Index n = squared_distances.rows();
+  const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
+  const double inverse_length_squared = 1.0 / (slot.theta.length_scale * slot.theta.length_scale);
+  const double diagonal = slot.theta.noise_std * slot.theta.noise_std + jitter;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const Eigen::Index below = n - j;
+    auto distances = squared_distances.col(j).tail(below).array();
+    auto kernel = slot.factor.col(j).segment(j, below).array();
+    kernel = signal_variance * (distances * (-0.5 * inverse_length_squared)).exp();
+    slot.length_scale_derivative.col(j).segment(j, below).array() = kernel * distances * inverse_length_squared;
+    slot.factor(j, j) += diagonal;
+  }
+}
+
+bool SquaredExponentialGp::Fit(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances,
+                               const Eigen::Ref<const Eigen::VectorXd>& targets, const GpHyperparameters& theta) {
+  const Eigen::Index n = targets.size();
+  if (n < 1 || n > capacity_) {
+    throw std::invalid_argument("SquaredExponentialGp::Fit: number of targets must be in [1, " +
+                                std::to_string(capacity_) + "], got " + std::to_string(n));
+  }
+  if (squared_distances.rows() != n || squared_distances.cols() != n) {
+    throw std::invalid_argument("SquaredExponentialGp::Fit: squared_distances must be " + Dimensions(n, n) +
+                                ", got " + Dimensions(squared_distances.rows(), squared_distances.cols()));
+  }
+  if (!IsPositiveFinite(theta.noise_std) || !IsPositiveFinite(theta.signal_std) ||
+      !IsPositiveFinite(theta.length_scale)) {
+    throw std::invalid_argument("SquaredExponentialGp::Fit: noise_std, signal_std and length_scale must be "
+                                "finite and > 0, got " + std::to_string(theta.noise_std) + ", " +
+                                std::to_string(theta.signal_std) + ", " + std::to_string(theta.length_scale));
+  }
+
+  // Write into the slot that does not hold the checkpoint.
+  const int target_slot = (current_ == checkpoint_) ? 1 - current_ : current_;
+  current_ = target_slot;
+  FitSlot& slot = slots_[target_slot];
+  slot.theta = theta;
+  slot.size = 0;
+  slot.log_marginal_likelihood = -std::numeric_limits<double>::infinity();
+  if (!targets.allFinite()) return false;
+
+  auto factor = slot.factor.topLeftCorner(n, n);
+  double jitter = 0.0;
+  FormKernel(squared_distances, jitter, slot);
+  bool factorised = CholeskyInPlace(factor);
+  if (!factorised) {
+    // trace(K) / n of the un-jittered kernel sets the jitter scale.
+    const double signal_variance = theta.signal_std * theta.signal_std;
+    const double scale = -0.5 / (theta.length_scale * theta.length_scale);
+    const double mean_diagonal = signal_variance * (squared_distances.diagonal().array() * scale).exp().mean() +
+                                 theta.noise_std * theta.noise_std;
+    jitter = kInitialRelativeJitter * mean_diagonal;
+    for (int attempt = 0; attempt < kJitterAttempts; ++attempt) {
+      FormKernel(squared_distances, jitter, slot);
+      factorised = CholeskyInPlace(factor);
+      if (factorised) break;
+      jitter *= kJitterGrowth;
+    }
+    if (!factorised) return false;
+    ++jitter_recoveries_;
+  }
+
+  auto alpha = slot.alpha.head(n);
+  alpha = targets;
+  const auto lower = factor.triangularView<Eigen::Lower>();
+  lower.solveInPlace(alpha);
+  lower.transpose().solveInPlace(alpha);
+  const double data_fit = targets.dot(alpha);
+  const double log_determinant_half = factor.diagonal().array().log().sum();
+  const double log_likelihood = -0.5 * data_fit - log_determinant_half - 0.5 * static_cast<double>(n) * kLogTwoPi;
+  if (!std::isfinite(log_likelihood)) return false;
+
+  slot.jitter = jitter;
+  slot.data_fit = data_fit;
+  slot.log_marginal_likelihood = log_likelihood;
+  slot.size = static_cast<int>(n);
+  return true;
+}
+
+Eigen::Vector3d SquaredExponentialGp::LogLikelihoodGradient() {
+  const FitSlot& slot = Current();
+  const Eigen::Index n = slot.size;
+  if (n == 0) throw std::logic_error("SquaredExponentialGp::LogLikelihoodGradient: no successful fit");
+  const auto factor = slot.factor.topLeftCorner(n, n);
+  const auto derivative = slot.length_scale_derivative.topLeftCorner(n, n);
+  const auto alpha = slot.alpha.head(n);
+  auto inverse = inverse_factor_.topLeftCorner(n, n);
+
+  // X = L^-1 by column-oriented forward substitution on the unit vectors (lower triangle only).
+  for (Eigen::Index j = 0; j < n; ++j) {
+    auto column = inverse.col(j);
+    column.tail(n - j).setZero();
+    column(j) = 1.0;
+    for (Eigen::Index k = j; k < n; ++k) {
+      const double value = column(k) / factor(k, k);
+      column(k) = value;
+      const Eigen::Index below = n - k - 1;
+      if (below > 0) column.tail(below) -= value * factor.col(k).tail(below);
+    }
+  }
+
+  // K^-1 = X^T X; accumulate tr(K^-1) and tr(K^-1 dK/dlog lambda) from its lower triangle, and
+  // alpha^T (dK/dlog lambda) alpha.
+  double trace_inverse = 0.0;
+  double trace_length = 0.0;
+  double quadratic_length = 0.0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const Eigen::Index length_j = n - j;
+    const double inverse_jj = inverse.col(j).tail(length_j).squaredNorm();
+    trace_inverse += inverse_jj;
+    trace_length += inverse_jj * derivative(j, j);
+    quadratic_length += alpha(j) * alpha(j) * derivative(j, j);
+    double off_trace = 0.0;
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      const Eigen::Index length = n - i;
+      off_trace += inverse.col(i).tail(length).dot(inverse.col(j).tail(length)) * derivative(i, j);
+    }
+    trace_length += 2.0 * off_trace;
+    quadratic_length += 2.0 * alpha(j) * alpha.tail(length_j - 1).dot(derivative.col(j).tail(length_j - 1));
+  }
+
+  // dK/dlog sigma_y = 2 sigma_y^2 I; dK/dlog sigma_f = 2 K_f = 2 (K - s I), s = sigma_y^2 + jitter.
+  const double noise_variance = slot.theta.noise_std * slot.theta.noise_std;
+  const double diagonal = noise_variance + slot.jitter;
+  const double alpha_squared = alpha.squaredNorm();
+  Eigen::Vector3d gradient;
+  gradient(0) = noise_variance * (alpha_squared - trace_inverse);
+  gradient(1) = (slot.data_fit - diagonal * alpha_squared) - (static_cast<double>(n) - diagonal * trace_inverse);
+  gradient(2) = 0.5 * (quadratic_length - trace_length);
+  return gradient;
+}
+
+double SquaredExponentialGp::Predict(const Eigen::Ref<const Eigen::VectorXd>& squared_distances_to_query) const {
+  const FitSlot& slot = Current();
+  const Eigen::Index n = slot.size;
+  if (n == 0) return 0.0;
+  if (squared_distances_to_query.size() != n) {
+    throw std::invalid_argument("SquaredExponentialGp::Predict: expected " + std::to_string(n) +
+                                " squared distances, got " + std::to_string(squared_distances_to_query.size()));
+  }
+  const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
+  const double scale = -0.5 / (slot.theta.length_scale * slot.theta.length_scale);
+  return signal_variance * ((squared_distances_to_query.array() * scale).exp() * slot.alpha.head(n).array()).sum();
+}
+
+double SquaredExponentialGp::PredictiveVariance(const Eigen::Ref<const Eigen::VectorXd>& squared_distances_to_query) {
+  const FitSlot& slot = Current();
+  const Eigen::Index n = slot.size;
+  const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
+  if (n == 0) return signal_variance;
+  if (squared_distances_to_query.size() != n) {
+    throw std::invalid_argument("SquaredExponentialGp::PredictiveVariance: expected " + std::to_string(n) +
+                                " squared distances, got " + std::to_string(squared_distances_to_query.size()));
+  }
+  const double scale = -0.5 / (slot.theta.length_scale * slot.theta.length_scale);
+  auto v = scratch_.head(n);
+  v.array() = signal_variance * (squared_distances_to_query.array() * scale).exp();
+  slot.factor.topLeftCorner(n, n).triangularView<Eigen::Lower>().solveInPlace(v);
+  const double variance = signal_variance - v.squaredNorm();
+  return variance > 0.0 ? variance : 0.0;
+}
+
+void SquaredExponentialGp::SaveCheckpoint() { checkpoint_ = current_; }
+
+void SquaredExponentialGp::RestoreCheckpoint() {
+  if (checkpoint_ < 0) throw std::logic_error("SquaredExponentialGp::RestoreCheckpoint: no checkpoint saved");
+  current_ = checkpoint_;
+}
+
+void SquaredExponentialGp::DiscardCheckpoint() { checkpoint_ = -1; }
+
+}  // namespace idlearn

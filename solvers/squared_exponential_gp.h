@@ -1,0 +1,124 @@
+#pragma once
+/// @file
+/// Zero-mean Gaussian process regression of one scalar output with an isotropic squared-exponential
+/// kernel, sized once for a data window of at most `capacity` points and allocation-free afterwards.
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+
+#include "solvers/gp_hyperparameters.h"
+
+namespace idlearn {
+
+/// GP regression y = f(x) + noise, f ~ GP(0, k), k(x, x') = sigma_f^2 exp(-|x - x'|^2 / (2 lambda^2)),
+/// noise ~ N(0, sigma_y^2). The kernel is evaluated from precomputed squared distances so that one
+/// distance matrix can be shared by the GPs of all joints (same inputs, different targets).
+///
+/// All storage is allocated by the constructor; no other method allocates on the heap (error paths
+/// that throw excepted). Eigen::Ref arguments must be column-major with unit inner stride (a matrix,
+/// vector, or a block/segment of one); other expressions would be copied into a heap temporary.
+///
+/// The object holds two fit slots, so that one fit can be kept as a checkpoint while other
+/// hyperparameters are tried (SaveCheckpoint / RestoreCheckpoint) without refitting.
+/// Not thread-safe: use one object per thread.
+class SquaredExponentialGp {
+ public:
+  /// Preallocates storage for up to `capacity` (>= 1) training points.
+  /// Throws std::invalid_argument for capacity < 1.
+  explicit SquaredExponentialGp(int capacity);
+
+  /// Writes out(i, j) = |x_i - x_j|^2 for the columns x_i of `inputs` (dimension x n). `out` must be
+  /// n x n; it is filled completely (symmetric, zero diagonal). Throws std::invalid_argument on a size
+  /// mismatch.
+  static void ComputeSquaredDistances(const Eigen::Ref<const Eigen::MatrixXd>& inputs,
+                                      Eigen::Ref<Eigen::MatrixXd> out);
+  /// Writes out(i) = |x_i - query|^2 for the columns x_i of `inputs` (dimension x n); `query` has the
+  /// inputs' dimension and `out` has size n. Also updates one row/column of a distance matrix when the
+  /// data window slides. Throws std::invalid_argument on a size mismatch.
+  static void ComputeSquaredDistancesToPoint(const Eigen::Ref<const Eigen::MatrixXd>& inputs,
+                                             const Eigen::Ref<const Eigen::VectorXd>& query,
+                                             Eigen::Ref<Eigen::VectorXd> out);
+
+  /// Fits the GP to n = targets.size() points: forms K = sigma_f^2 exp(-D / (2 lambda^2)) + sigma_y^2 I
+  /// from the n x n squared distances D (only the lower triangle, diagonal included, is read),
+  /// Cholesky-factorises it, and computes alpha = K^-1 y and log p(y | X, theta).
+  /// If the factorisation fails (K numerically singular, e.g. duplicate inputs with tiny noise), it is
+  /// retried with diagonal jitter 1e-10 * trace(K) / n, growing x10 per attempt up to 1e-4 * trace(K) / n;
+  /// each fit that succeeds only thanks to jitter increments jitter_recoveries().
+  /// Returns false (and leaves size() == 0, i.e. the prior) if every attempt fails or the inputs are not
+  /// finite. Throws std::invalid_argument if n < 1, n > capacity(), D is not n x n, or a hyperparameter
+  /// is not finite and > 0.
+  bool Fit(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances,
+           const Eigen::Ref<const Eigen::VectorXd>& targets, const GpHyperparameters& theta);
+
+  /// Gradient of log p(y | X, theta) of the current fit with respect to
+  /// (log sigma_y, log sigma_f, log lambda), computed as 1/2 tr((alpha alpha^T - K^-1) dK/dphi).
+  /// Cost O(n^3 / 3). Throws std::logic_error if there is no successful fit (size() == 0).
+  Eigen::Vector3d LogLikelihoodGradient();
+
+  /// Posterior mean k_*^T alpha at a query point given its squared distances (size()) to the training
+  /// inputs, in the same order as in Fit. Returns the prior mean 0 if size() == 0 (any argument size).
+  /// Throws std::invalid_argument on a size mismatch otherwise.
+  double Predict(const Eigen::Ref<const Eigen::VectorXd>& squared_distances_to_query) const;
+  /// Posterior variance of the latent f at the query point, sigma_f^2 - k_*^T K^-1 k_*, clamped at 0;
+  /// add noise_std^2 for the variance of a new observation. Returns sigma_f^2 if size() == 0.
+  /// Uses internal scratch (hence non-const). Throws std::invalid_argument on a size mismatch.
+  double PredictiveVariance(const Eigen::Ref<const Eigen::VectorXd>& squared_distances_to_query);
+
+  /// Marks the current fit as a checkpoint: subsequent fits use the other slot and leave it intact.
+  void SaveCheckpoint();
+  /// Makes the checkpointed fit current again (the checkpoint stays saved).
+  /// Throws std::logic_error if no checkpoint is saved.
+  void RestoreCheckpoint();
+  /// Forgets the checkpoint; the current fit is unchanged.
+  void DiscardCheckpoint();
+  /// True if a checkpoint is saved.
+  bool has_checkpoint() const { return checkpoint_ >= 0; }
+
+  /// log p(y | X, theta) of the current fit (nats); -infinity if size() == 0.
+  double log_marginal_likelihood() const { return Current().log_marginal_likelihood; }
+  /// alpha = K^-1 y of the current fit (size()).
+  Eigen::Ref<const Eigen::VectorXd> alpha() const { return Current().alpha.head(Current().size); }
+  /// Lower Cholesky factor L of K (+ jitter) of the current fit, size() x size() (upper part unspecified).
+  Eigen::Ref<const Eigen::MatrixXd> cholesky_factor() const {
+    return Current().factor.topLeftCorner(Current().size, Current().size);
+  }
+  /// Hyperparameters of the current fit (or of the last attempted fit if it failed).
+  const GpHyperparameters& hyperparameters() const { return Current().theta; }
+  /// Diagonal jitter added to K in the current fit (0 unless the plain factorisation failed).
+  double jitter() const { return Current().jitter; }
+  /// Number of training points of the current fit; 0 before the first fit and after a failed one.
+  int size() const { return Current().size; }
+  /// Maximum number of training points.
+  int capacity() const { return capacity_; }
+  /// Number of fits since construction that needed diagonal jitter to succeed.
+  std::int64_t jitter_recoveries() const { return jitter_recoveries_; }
+
+ private:
+  /// Everything a fit produces; two of them allow checkpointing without copies.
+  struct FitSlot {
+    Eigen::MatrixXd factor;                ///< Lower triangle: Cholesky factor L of K.
+    Eigen::MatrixXd length_scale_derivative;  ///< Lower triangle: dK/dlog(lambda) = K_f .* D / lambda^2.
+    Eigen::VectorXd alpha;                 ///< K^-1 y.
+    GpHyperparameters theta{1.0, 1.0, 1.0};
+    int size = 0;
+    double log_marginal_likelihood = 0.0;
+    double data_fit = 0.0;       ///< y^T alpha.
+    double jitter = 0.0;         ///< Jitter added to the diagonal.
+  };
+
+  const FitSlot& Current() const { return slots_[current_]; }
+  /// Fills the lower triangle of slot.factor with K + jitter I and of length_scale_derivative.
+  void FormKernel(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances, double jitter, FitSlot& slot);
+
+  int capacity_;
+  std::array<FitSlot, 2> slots_;
+  int current_ = 0;
+  int checkpoint_ = -1;
+  Eigen::MatrixXd inverse_factor_;  ///< Scratch: L^-1 (lower triangle).
+  Eigen::VectorXd scratch_;         ///< Scratch: L^-1 k_*.
+  std::int64_t jitter_recoveries_ = 0;
+};
+
+}  // namespace idlearn

@@ -1,0 +1,346 @@
+#include "solvers/squared_exponential_gp.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <stdexcept>
+
+#include "tests/allocation_counter.h"
+
+namespace idlearn {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// ---- Independent dense references (built from the raw inputs, no Cholesky) ----
+
+double ReferenceKernel(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const GpHyperparameters& theta) {
+  double squared = 0.0;
+  for (Eigen::Index k = 0; k < a.size(); ++k) squared += (a(k) - b(k)) * (a(k) - b(k));
+  return theta.signal_std * theta.signal_std *
+         std::exp(-squared / (2.0 * theta.length_scale * theta.length_scale));
+}
+
+Eigen::MatrixXd ReferenceCovariance(const Eigen::MatrixXd& inputs, const GpHyperparameters& theta) {
+  const Eigen::Index n = inputs.cols();
+  Eigen::MatrixXd k(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) k(i, j) = ReferenceKernel(inputs.col(i), inputs.col(j), theta);
+    k(i, i) += theta.noise_std * theta.noise_std;
+  }
+  return k;
+}
+
+Eigen::MatrixXd ReferenceSquaredDistances(const Eigen::MatrixXd& inputs) {
+  const Eigen::Index n = inputs.cols();
+  Eigen::MatrixXd d(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      double sum = 0.0;
+      for (Eigen::Index k = 0; k < inputs.rows(); ++k) sum += std::pow(inputs(k, i) - inputs(k, j), 2);
+      d(i, j) = sum;
+    }
+  }
+  return d;
+}
+
+/// log N(y; 0, K) with K^-1 and log|K| from a full-pivoting LU.
+double ReferenceLogLikelihood(const Eigen::MatrixXd& inputs, const Eigen::VectorXd& y, const GpHyperparameters& theta) {
+  const Eigen::MatrixXd k = ReferenceCovariance(inputs, theta);
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(k);
+  const double log_determinant = lu.matrixLU().diagonal().array().abs().log().sum();
+  const Eigen::MatrixXd inverse = lu.inverse();
+  return -0.5 * y.dot(inverse * y) - 0.5 * log_determinant - 0.5 * static_cast<double>(y.size()) * std::log(2.0 * kPi);
+}
+
+GpHyperparameters FromLog(const Eigen::Vector3d& log_theta) {
+  return {std::exp(log_theta(0)), std::exp(log_theta(1)), std::exp(log_theta(2))};
+}
+
+Eigen::Vector3d ToLog(const GpHyperparameters& theta) {
+  return {std::log(theta.noise_std), std::log(theta.signal_std), std::log(theta.length_scale)};
+}
+
+Eigen::MatrixXd RandomInputs(int dimension, int n, std::mt19937& rng, double half_width = 1.5) {
+  std::uniform_real_distribution<double> uniform(-half_width, half_width);
+  Eigen::MatrixXd x(dimension, n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < dimension; ++i) x(i, j) = uniform(rng);
+  return x;
+}
+
+Eigen::VectorXd SmoothTargets(const Eigen::MatrixXd& inputs, std::mt19937& rng, double noise) {
+  std::normal_distribution<double> normal(0.0, noise);
+  Eigen::VectorXd y(inputs.cols());
+  for (Eigen::Index j = 0; j < inputs.cols(); ++j) {
+    y(j) = std::sin(1.3 * inputs(0, j)) + 0.5 * std::cos(inputs.col(j).sum()) + normal(rng);
+  }
+  return y;
+}
+
+// ---- Tests ----
+
+TEST(SquaredExponentialGpTest, SquaredDistancesMatchDirectDifferences) {
+  std::mt19937 rng(1);
+  const Eigen::MatrixXd x = RandomInputs(5, 17, rng);
+  Eigen::MatrixXd d(17, 17);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  EXPECT_LT((d - ReferenceSquaredDistances(x)).cwiseAbs().maxCoeff(), 1e-13);
+
+  const Eigen::VectorXd query = RandomInputs(5, 1, rng).col(0);
+  Eigen::VectorXd to_query(17);
+  SquaredExponentialGp::ComputeSquaredDistancesToPoint(x, query, to_query);
+  for (int i = 0; i < 17; ++i) EXPECT_NEAR(to_query(i), (x.col(i) - query).squaredNorm(), 1e-13);
+
+  Eigen::MatrixXd wrong(16, 17);
+  EXPECT_THROW(SquaredExponentialGp::ComputeSquaredDistances(x, wrong), std::invalid_argument);
+  Eigen::VectorXd wrong_query(4);
+  EXPECT_THROW(SquaredExponentialGp::ComputeSquaredDistancesToPoint(x, wrong_query, to_query),
+               std::invalid_argument);
+}
+
+TEST(SquaredExponentialGpTest, LogMarginalLikelihoodMatchesDenseComputation) {
+  std::mt19937 rng(2);
+  const int n = 30;
+  const Eigen::MatrixXd x = RandomInputs(3, n, rng);
+  const Eigen::VectorXd y = SmoothTargets(x, rng, 0.1);
+  Eigen::MatrixXd d(n, n);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  SquaredExponentialGp gp(50);
+  for (const GpHyperparameters theta : {GpHyperparameters{0.1, 1.0, 0.7}, GpHyperparameters{0.5, 0.3, 2.0},
+                                        GpHyperparameters{0.02, 2.0, 0.3}}) {
+    ASSERT_TRUE(gp.Fit(d, y, theta));
+    EXPECT_EQ(gp.size(), n);
+    EXPECT_EQ(gp.jitter(), 0.0);
+    const double reference = ReferenceLogLikelihood(x, y, theta);
+    EXPECT_NEAR(gp.log_marginal_likelihood(), reference, 1e-8 * std::max(1.0, std::abs(reference)));
+    const Eigen::VectorXd reference_alpha = ReferenceCovariance(x, theta).fullPivLu().solve(y);
+    EXPECT_LT((gp.alpha() - reference_alpha).norm(), 1e-8 * reference_alpha.norm());
+  }
+}
+
+TEST(SquaredExponentialGpTest, GradientMatchesCentralFiniteDifferences) {
+  std::mt19937 rng(3);
+  const int n = 25;
+  const Eigen::MatrixXd x = RandomInputs(2, n, rng);
+  const Eigen::VectorXd y = SmoothTargets(x, rng, 0.1);
+  Eigen::MatrixXd d(n, n);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  SquaredExponentialGp gp(n);
+  const double h = 1e-5;
+  for (const GpHyperparameters theta : {GpHyperparameters{0.1, 1.0, 0.7}, GpHyperparameters{0.6, 0.4, 2.5},
+                                        GpHyperparameters{0.05, 1.5, 0.25}}) {
+    ASSERT_TRUE(gp.Fit(d, y, theta));
+    const Eigen::Vector3d gradient = gp.LogLikelihoodGradient();
+    const Eigen::Vector3d log_theta = ToLog(theta);
+    for (int c = 0; c < 3; ++c) {
+      Eigen::Vector3d plus = log_theta, minus = log_theta;
+      plus(c) += h;
+      minus(c) -= h;
+      const double finite_difference =
+          (ReferenceLogLikelihood(x, y, FromLog(plus)) - ReferenceLogLikelihood(x, y, FromLog(minus))) / (2.0 * h);
+      EXPECT_NEAR(gradient(c), finite_difference, 1e-5 * std::max(1.0, std::abs(finite_difference)))
+          << "component " << c << " at theta = (" << theta.noise_std << ", " << theta.signal_std << ", "
+          << theta.length_scale << ")";
+    }
+  }
+}
+
+TEST(SquaredExponentialGpTest, PredictionMatchesDenseSolve) {
+  std::mt19937 rng(4);
+  const int n = 40;
+  const Eigen::MatrixXd x = RandomInputs(4, n, rng);
+  const Eigen::VectorXd y = SmoothTargets(x, rng, 0.05);
+  const GpHyperparameters theta{0.05, 0.9, 1.1};
+  Eigen::MatrixXd d(n, n);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  SquaredExponentialGp gp(50);
+  ASSERT_TRUE(gp.Fit(d, y, theta));
+
+  const Eigen::MatrixXd inverse = ReferenceCovariance(x, theta).fullPivLu().inverse();
+  const Eigen::MatrixXd queries = RandomInputs(4, 6, rng, 2.0);
+  Eigen::VectorXd to_query(n);
+  for (int q = 0; q < queries.cols(); ++q) {
+    Eigen::VectorXd k_star(n);
+    for (int i = 0; i < n; ++i) k_star(i) = ReferenceKernel(x.col(i), queries.col(q), theta);
+    const double mean = k_star.dot(inverse * y);
+    const double variance = theta.signal_std * theta.signal_std - k_star.dot(inverse * k_star);
+    SquaredExponentialGp::ComputeSquaredDistancesToPoint(x, queries.col(q), to_query);
+    EXPECT_NEAR(gp.Predict(to_query), mean, 1e-9 * std::max(1.0, std::abs(mean)));
+    EXPECT_NEAR(gp.PredictiveVariance(to_query), variance, 1e-9);
+  }
+  EXPECT_THROW(gp.Predict(Eigen::VectorXd::Zero(n - 1)), std::invalid_argument);
+  EXPECT_THROW(gp.PredictiveVariance(Eigen::VectorXd::Zero(n + 1)), std::invalid_argument);
+}
+
+TEST(SquaredExponentialGpTest, SingularKernelWithDuplicateInputsRecoversWithJitter) {
+  // Three well-separated locations, each observed four times: with sigma_y^2 = 1e-18 below the rounding
+  // of sigma_f^2 = 1, K is exactly a block diagonal of all-ones blocks and has zero Cholesky pivots.
+  const int n = 12;
+  Eigen::MatrixXd x(2, n);
+  Eigen::VectorXd y(n);
+  for (int j = 0; j < n; ++j) {
+    x.col(j) << 100.0 * (j % 3), -50.0 * (j % 3);
+    y(j) = (j % 3) - 1.0 + 0.01 * j;
+  }
+  Eigen::MatrixXd d(n, n);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  SquaredExponentialGp gp(20);
+  ASSERT_TRUE(gp.Fit(d, y, {1e-9, 1.0, 1.0}));
+  EXPECT_EQ(gp.jitter_recoveries(), 1);
+  EXPECT_GT(gp.jitter(), 0.0);
+  EXPECT_LE(gp.jitter(), 1e-4);
+  EXPECT_TRUE(std::isfinite(gp.log_marginal_likelihood()));
+  // The posterior mean at a repeated location is (almost exactly) the average of its observations.
+  Eigen::VectorXd to_query(n);
+  for (int location = 0; location < 3; ++location) {
+    SquaredExponentialGp::ComputeSquaredDistancesToPoint(x, x.col(location), to_query);
+    double average = 0.0;
+    for (int j = location; j < n; j += 3) average += y(j) / 4.0;
+    EXPECT_NEAR(gp.Predict(to_query), average, 1e-6);
+  }
+  // A well-conditioned fit afterwards needs no jitter and leaves the counter alone.
+  ASSERT_TRUE(gp.Fit(d, y, {0.1, 1.0, 1.0}));
+  EXPECT_EQ(gp.jitter_recoveries(), 1);
+  EXPECT_EQ(gp.jitter(), 0.0);
+}
+
+TEST(SquaredExponentialGpTest, NonFiniteDataFailsAndLeavesPrior) {
+  std::mt19937 rng(5);
+  const int n = 10;
+  const Eigen::MatrixXd x = RandomInputs(2, n, rng);
+  Eigen::VectorXd y = SmoothTargets(x, rng, 0.1);
+  Eigen::MatrixXd d(n, n);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  SquaredExponentialGp gp(n);
+  y(3) = std::nan("");
+  EXPECT_FALSE(gp.Fit(d, y, {0.1, 1.0, 1.0}));
+  EXPECT_EQ(gp.size(), 0);
+  EXPECT_EQ(gp.Predict(Eigen::VectorXd::Zero(n)), 0.0);
+  EXPECT_EQ(gp.PredictiveVariance(Eigen::VectorXd::Zero(n)), 1.0);
+  EXPECT_THROW(gp.LogLikelihoodGradient(), std::logic_error);
+  y(3) = 0.0;
+  d(4, 2) = std::nan("");
+  EXPECT_FALSE(gp.Fit(d, y, {0.1, 1.0, 1.0}));
+  EXPECT_EQ(gp.size(), 0);
+}
+
+TEST(SquaredExponentialGpTest, WindowFillingUpBelowCapacity) {
+  std::mt19937 rng(6);
+  const int capacity = 20;
+  const Eigen::MatrixXd x = RandomInputs(3, capacity, rng);
+  const Eigen::VectorXd y = SmoothTargets(x, rng, 0.1);
+  const GpHyperparameters theta{0.1, 1.0, 0.8};
+  const Eigen::VectorXd query = Eigen::Vector3d(0.2, -0.3, 0.1);
+  Eigen::MatrixXd d_storage(capacity, capacity);
+  Eigen::VectorXd to_query_storage(capacity);
+  SquaredExponentialGp gp(capacity);
+  for (int n = 1; n <= capacity; ++n) {
+    const Eigen::MatrixXd xn = x.leftCols(n);
+    auto d = d_storage.topLeftCorner(n, n);
+    auto to_query = to_query_storage.head(n);
+    SquaredExponentialGp::ComputeSquaredDistances(xn, d);
+    SquaredExponentialGp::ComputeSquaredDistancesToPoint(xn, query, to_query);
+    ASSERT_TRUE(gp.Fit(d, y.head(n), theta));
+    EXPECT_EQ(gp.size(), n);
+    const double reference = ReferenceLogLikelihood(xn, y.head(n), theta);
+    EXPECT_NEAR(gp.log_marginal_likelihood(), reference, 1e-9 * std::max(1.0, std::abs(reference)));
+    Eigen::VectorXd k_star(n);
+    for (int i = 0; i < n; ++i) k_star(i) = ReferenceKernel(xn.col(i), query, theta);
+    const Eigen::VectorXd weights = ReferenceCovariance(xn, theta).fullPivLu().solve(y.head(n));
+    EXPECT_NEAR(gp.Predict(to_query), k_star.dot(weights), 1e-10);
+  }
+  EXPECT_THROW(gp.Fit(Eigen::MatrixXd::Zero(21, 21), Eigen::VectorXd::Zero(21), theta), std::invalid_argument);
+}
+
+TEST(SquaredExponentialGpTest, InvalidArgumentsThrow) {
+  EXPECT_THROW(SquaredExponentialGp(0), std::invalid_argument);
+  SquaredExponentialGp gp(5);
+  const Eigen::MatrixXd d = Eigen::MatrixXd::Zero(3, 3);
+  const Eigen::VectorXd y = Eigen::VectorXd::Zero(3);
+  EXPECT_THROW(gp.Fit(d, Eigen::VectorXd::Zero(0), {1.0, 1.0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(gp.Fit(Eigen::MatrixXd::Zero(3, 2), y, {1.0, 1.0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(gp.Fit(d, y, {0.0, 1.0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(gp.Fit(d, y, {1.0, -1.0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(gp.Fit(d, y, {1.0, 1.0, std::nan("")}), std::invalid_argument);
+  EXPECT_THROW(gp.RestoreCheckpoint(), std::logic_error);
+}
+
+TEST(SquaredExponentialGpTest, CheckpointRestoresEarlierFitWithoutRefit) {
+  std::mt19937 rng(7);
+  const int n = 15;
+  const Eigen::MatrixXd x = RandomInputs(2, n, rng);
+  const Eigen::VectorXd y = SmoothTargets(x, rng, 0.1);
+  Eigen::MatrixXd d(n, n);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  const GpHyperparameters kept{0.1, 1.0, 0.7};
+  SquaredExponentialGp gp(n);
+  ASSERT_TRUE(gp.Fit(d, y, kept));
+  gp.SaveCheckpoint();
+  EXPECT_TRUE(gp.has_checkpoint());
+  ASSERT_TRUE(gp.Fit(d, y, {0.3, 0.5, 2.0}));
+  ASSERT_TRUE(gp.Fit(d.topLeftCorner(10, 10), y.head(10), {0.2, 0.7, 1.0}));
+  EXPECT_EQ(gp.size(), 10);
+  gp.RestoreCheckpoint();
+  EXPECT_EQ(gp.size(), n);
+  EXPECT_EQ(gp.hyperparameters().length_scale, kept.length_scale);
+  EXPECT_NEAR(gp.log_marginal_likelihood(), ReferenceLogLikelihood(x, y, kept), 1e-9);
+  const Eigen::VectorXd reference_alpha = ReferenceCovariance(x, kept).fullPivLu().solve(y);
+  EXPECT_LT((gp.alpha() - reference_alpha).norm(), 1e-9 * reference_alpha.norm());
+  // The restored fit is fully usable, gradient included.
+  const Eigen::Vector3d gradient = gp.LogLikelihoodGradient();
+  Eigen::Vector3d plus = ToLog(kept), minus = ToLog(kept);
+  plus(2) += 1e-5;
+  minus(2) -= 1e-5;
+  EXPECT_NEAR(gradient(2),
+              (ReferenceLogLikelihood(x, y, FromLog(plus)) - ReferenceLogLikelihood(x, y, FromLog(minus))) / 2e-5,
+              1e-5 * std::max(1.0, std::abs(gradient(2))));
+  gp.DiscardCheckpoint();
+  EXPECT_FALSE(gp.has_checkpoint());
+}
+
+TEST(SquaredExponentialGpTest, NoHeapAllocationAfterConstruction) {
+  std::mt19937 rng(8);
+  const int n = 50;
+  const Eigen::MatrixXd x = RandomInputs(6, n, rng);
+  const Eigen::VectorXd y = SmoothTargets(x, rng, 0.1);
+  const Eigen::VectorXd query = x.col(3) + Eigen::VectorXd::Constant(6, 0.05);
+  Eigen::MatrixXd d(n, n);
+  Eigen::VectorXd to_query(n);
+  Eigen::MatrixXd duplicates = Eigen::MatrixXd::Zero(6, 8);
+  Eigen::MatrixXd d_duplicates(8, 8);
+  SquaredExponentialGp gp(n);
+  Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
+  double mean = 0.0, variance = 0.0;
+  bool ok = true;
+  std::int64_t allocations = -1;
+  {
+    testing::ScopedAllocationCounter counter;
+    SquaredExponentialGp::ComputeSquaredDistances(x, d);
+    SquaredExponentialGp::ComputeSquaredDistancesToPoint(x, query, to_query);
+    ok = ok && gp.Fit(d, y, {0.1, 1.0, 1.0});
+    gp.SaveCheckpoint();
+    ok = ok && gp.Fit(d.topLeftCorner(30, 30), y.head(30), {0.2, 0.8, 1.5});
+    gradient = gp.LogLikelihoodGradient();
+    gp.RestoreCheckpoint();
+    gp.DiscardCheckpoint();
+    gradient += gp.LogLikelihoodGradient();
+    mean = gp.Predict(to_query);
+    variance = gp.PredictiveVariance(to_query);
+    SquaredExponentialGp::ComputeSquaredDistances(duplicates, d_duplicates);
+    ok = ok && gp.Fit(d_duplicates, y.head(8), {1e-9, 1.0, 1.0});  // jitter recovery path
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_TRUE(ok);
+  EXPECT_EQ(gp.jitter_recoveries(), 1);
+  EXPECT_TRUE(gradient.allFinite());
+  EXPECT_TRUE(std::isfinite(mean));
+  EXPECT_TRUE(std::isfinite(variance));
+}
+
+}  // namespace
+}  // namespace idlearn
