@@ -1,18 +1,21 @@
 #pragma once
 /// @file
 /// INTERNAL to plants/: the Simbody system behind a SimbodyPlant. Includes Simbody headers, so it may be
-/// included ONLY by plants/*.cpp (compiled without NDEBUG, see docs on build flags); never by a header
-/// or by code outside plants/.
+/// included ONLY by plants/*.cpp (compiled without NDEBUG, which Debian's Simbody requires); never by a
+/// header or by code outside plants/.
+
+#include <vector>
 
 #include "Simbody.h"
 
 namespace idlearn {
 
 /// Owns a Simbody MultibodySystem with a matter subsystem, a general force subsystem and a
-/// Force::DiscreteForces element through which SimbodyPlant applies generalized forces. A concrete
-/// plant's .cpp creates one, adds its bodies, mobilizers and any further force elements (e.g. gravity)
+/// Force::DiscreteForces element (used by SimbodyPlant's reference forward dynamics). A concrete plant's
+/// .cpp creates one, adds its bodies, mobilizers and any further force elements (gravity, springs, ...)
 /// to `matter` and `forces`, and hands it to SimbodyPlant's protected constructor, which realizes the
-/// topology and fills `default_state`. Not copyable or movable (the subsystem handles refer to `system`).
+/// topology and fills the fields below marked "written by SimbodyPlant". Not copyable or movable (the
+/// subsystem handles refer to `system`).
 struct SimbodyModel {
   SimbodyModel() : matter(system), forces(system), applied_forces(forces, matter) {}
   SimbodyModel(const SimbodyModel&) = delete;
@@ -21,11 +24,16 @@ struct SimbodyModel {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter;
   SimTK::GeneralForceSubsystem forces;
-  /// Holds the generalized forces tau - f(u) in each State (set by SimbodyPlant).
+  /// Generalized forces for Simbody's own forward dynamics (zero in the workspaces' States).
   SimTK::Force::DiscreteForces applied_forces;
-  /// The default State realized to Stage::Model; written once by SimbodyPlant's constructor, then
-  /// copied into each Context's workspace.
+
+  /// Written by SimbodyPlant: the default State realized to Stage::Model (copied into each workspace).
   SimTK::State default_state;
+  /// Written by SimbodyPlant, per mobilized body (index 0 is Ground; parents precede children): the
+  /// parent's index, and the first u index and number of u of the body's mobilizer.
+  std::vector<int> parent;
+  std::vector<int> u_begin;
+  std::vector<int> u_count;
 };
 
 }  // namespace idlearn

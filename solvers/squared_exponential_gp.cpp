@@ -60,17 +60,10 @@ void SquaredExponentialGp::ComputeSquaredDistances(const Eigen::Ref<const Eigen:
     throw std::invalid_argument("SquaredExponentialGp::ComputeSquaredDistances: out must be " +
                                 Dimensions(n, n) + ", got " + Dimensions(out.rows(), out.cols()));
   }
-  const Eigen::Index dimension = inputs.rows();
   for (Eigen::Index j = 0; j < n; ++j) {
     out(j, j) = 0.0;
-    const double* xj = inputs.col(j).data();
     for (Eigen::Index i = j + 1; i < n; ++i) {
-      const double* xi = inputs.col(i).data();
-      double sum = 0.0;
-      for (Eigen::Index k = 0; k < dimension; ++k) {
-        const double difference = xi[k] - xj[k];
-        sum += difference * difference;
-      }
+      const double sum = (inputs.col(i) - inputs.col(j)).squaredNorm();
       out(i, j) = sum;
       out(j, i) = sum;
     }
@@ -95,14 +88,18 @@ void SquaredExponentialGp::FormKernel(const Eigen::Ref<const Eigen::MatrixXd>& s
   const Eigen::Index n = squared_distances.rows();
   const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
   const double inverse_length_squared = 1.0 / (slot.theta.length_scale * slot.theta.length_scale);
+  const double scale = -0.5 * inverse_length_squared;
   const double diagonal = slot.theta.noise_std * slot.theta.noise_std + jitter;
   for (Eigen::Index j = 0; j < n; ++j) {
-    const Eigen::Index below = n - j;
-    auto distances = squared_distances.col(j).tail(below).array();
-    auto kernel = slot.factor.col(j).segment(j, below).array();
-    kernel = signal_variance * (distances * (-0.5 * inverse_length_squared)).exp();
-    slot.length_scale_derivative.col(j).segment(j, below).array() = kernel * distances * inverse_length_squared;
-    slot.factor(j, j) += diagonal;
+    const double* distances = squared_distances.col(j).data();
+    double* kernel = slot.factor.col(j).data();
+    double* derivative = slot.length_scale_derivative.col(j).data();
+    for (Eigen::Index i = j; i < n; ++i) {  // scalar std::exp beats Eigen's SSE2 packet exp here
+      const double value = signal_variance * std::exp(scale * distances[i]);
+      kernel[i] = value;
+      derivative[i] = value * distances[i] * inverse_length_squared;
+    }
+    kernel[j] += diagonal;
   }
 }
 
@@ -180,37 +177,36 @@ Eigen::Vector3d SquaredExponentialGp::LogLikelihoodGradient() {
   const auto alpha = slot.alpha.head(n);
   auto inverse = inverse_factor_.topLeftCorner(n, n);
 
-  // X = L^-1 by column-oriented forward substitution on the unit vectors (lower triangle only).
-  for (Eigen::Index j = 0; j < n; ++j) {
-    auto column = inverse.col(j);
-    column.tail(n - j).setZero();
-    column(j) = 1.0;
-    for (Eigen::Index k = j; k < n; ++k) {
-      const double value = column(k) / factor(k, k);
-      column(k) = value;
-      const Eigen::Index below = n - k - 1;
-      if (below > 0) column.tail(below) -= value * factor.col(k).tail(below);
-    }
+  // U = L^-T in the upper triangle: column i of U is row i of L^-1, by forward substitution
+  // u_i = (e_i - sum_{k<i} L(i, k) u_k) / L(i, i) (contiguous column heads only).
+  for (Eigen::Index i = 0; i < n; ++i) {
+    auto column = inverse.col(i);
+    column.head(i).setZero();
+    for (Eigen::Index k = 0; k < i; ++k) column.head(k + 1) -= factor(i, k) * inverse.col(k).head(k + 1);
+    column(i) = 1.0;
+    column.head(i + 1) *= 1.0 / factor(i, i);
   }
 
-  // K^-1 = X^T X; accumulate tr(K^-1) and tr(K^-1 dK/dlog lambda) from its lower triangle, and
-  // alpha^T (dK/dlog lambda) alpha.
+  // K^-1 = U U^T, so tr(K^-1) = |U|_F^2 and tr(K^-1 M) = sum_k u_k^T M u_k for M = dK/dlog(lambda)
+  // (symmetric, lower triangle stored); also alpha^T M alpha.
   double trace_inverse = 0.0;
   double trace_length = 0.0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const auto u = inverse.col(k).head(k + 1);
+    trace_inverse += u.squaredNorm();
+    double quadratic = 0.0;
+    for (Eigen::Index j = 0; j <= k; ++j) {
+      const Eigen::Index below = k - j;
+      quadratic += u(j) * (derivative(j, j) * u(j) +
+                           2.0 * derivative.col(j).segment(j + 1, below).dot(u.segment(j + 1, below)));
+    }
+    trace_length += quadratic;
+  }
   double quadratic_length = 0.0;
   for (Eigen::Index j = 0; j < n; ++j) {
-    const Eigen::Index length_j = n - j;
-    const double inverse_jj = inverse.col(j).tail(length_j).squaredNorm();
-    trace_inverse += inverse_jj;
-    trace_length += inverse_jj * derivative(j, j);
-    quadratic_length += alpha(j) * alpha(j) * derivative(j, j);
-    double off_trace = 0.0;
-    for (Eigen::Index i = j + 1; i < n; ++i) {
-      const Eigen::Index length = n - i;
-      off_trace += inverse.col(i).tail(length).dot(inverse.col(j).tail(length)) * derivative(i, j);
-    }
-    trace_length += 2.0 * off_trace;
-    quadratic_length += 2.0 * alpha(j) * alpha.tail(length_j - 1).dot(derivative.col(j).tail(length_j - 1));
+    const Eigen::Index below = n - j - 1;
+    quadratic_length +=
+        alpha(j) * (derivative(j, j) * alpha(j) + 2.0 * derivative.col(j).tail(below).dot(alpha.tail(below)));
   }
 
   // dK/dlog sigma_y = 2 sigma_y^2 I; dK/dlog sigma_f = 2 K_f = 2 (K - s I), s = sigma_y^2 + jitter.
@@ -234,7 +230,9 @@ double SquaredExponentialGp::Predict(const Eigen::Ref<const Eigen::VectorXd>& sq
   }
   const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
   const double scale = -0.5 / (slot.theta.length_scale * slot.theta.length_scale);
-  return signal_variance * ((squared_distances_to_query.array() * scale).exp() * slot.alpha.head(n).array()).sum();
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) sum += std::exp(scale * squared_distances_to_query(i)) * slot.alpha(i);
+  return signal_variance * sum;
 }
 
 double SquaredExponentialGp::PredictiveVariance(const Eigen::Ref<const Eigen::VectorXd>& squared_distances_to_query) {
@@ -248,7 +246,7 @@ double SquaredExponentialGp::PredictiveVariance(const Eigen::Ref<const Eigen::Ve
   }
   const double scale = -0.5 / (slot.theta.length_scale * slot.theta.length_scale);
   auto v = scratch_.head(n);
-  v.array() = signal_variance * (squared_distances_to_query.array() * scale).exp();
+  for (Eigen::Index i = 0; i < n; ++i) v(i) = signal_variance * std::exp(scale * squared_distances_to_query(i));
   slot.factor.topLeftCorner(n, n).triangularView<Eigen::Lower>().solveInPlace(v);
   const double variance = signal_variance - v.squaredNorm();
   return variance > 0.0 ? variance : 0.0;

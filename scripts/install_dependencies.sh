@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs the Debian packages idlearn builds, tests and plots with (uses sudo when not root).
+set -euo pipefail
+packages=(
+  build-essential cmake
+  libsimbody-dev libeigen3-dev libsundials-dev libceres-dev
+  libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3 python3-matplotlib
+)
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -q
+$sudo apt-get install -y -q --no-install-recommends "${packages[@]}"
