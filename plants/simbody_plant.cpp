@@ -1,27 +1,145 @@
 #include "plants/simbody_plant.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include <Eigen/Cholesky>
 
 #include "plants/simbody_model.h"
 
 namespace idlearn {
 namespace {
 
-/// Scratch memory of one Context: its own SimTK::State and the generalized-force buffers.
+// Why the plant does not simply call realize(Stage::Acceleration): in Simbody 3.7 every call allocates
+// (two SimTK::Vector temporaries in SimbodyMatterSubsystemRep::calcTreeForwardDynamicsOperator), and
+// every public dynamics operator allocates too (calcAccelerationIgnoringConstraints 7 blocks,
+// multiplyByMInv 6, calcM 10, calcSystemJacobian 4, multiplyBySystemJacobianTranspose 4, ...). Realizing
+// up to Stage::Dynamics and reading cached kinematics (getBodyTransform, getHCol, getBodyMassProperties,
+// getTotalCentrifugalForces, getRigidBodyForces, getMobilityForces) allocates nothing, so the plant
+// assembles M udot = rhs from those and solves it with a preallocated Cholesky factorisation. The
+// constructor checks the result against realize(Acceleration) (Simbody's articulated-body method).
+
+/// Scratch memory of one Context: its own SimTK::State and the forward-dynamics buffers.
 class SimbodyPlantWorkspace final : public BlockWorkspace {
  public:
-  SimbodyPlantWorkspace(const SimTK::State& default_state, int num_mobilities)
-      : state(default_state), mobility_forces(num_mobilities, 0.0), friction_force(Eigen::VectorXd::Zero(num_mobilities)) {}
+  SimbodyPlantWorkspace(const SimTK::State& default_state, int num_bodies, int num_mobilities)
+      : state(default_state),
+        jacobian(Eigen::MatrixXd::Zero(6 * num_bodies, num_mobilities)),
+        mass_matrix(num_mobilities, num_mobilities),
+        jacobian_transpose_inertia(num_mobilities, 6),
+        generalized_force(num_mobilities),
+        friction_force(Eigen::VectorXd::Zero(num_mobilities)),
+        udot(num_mobilities),
+        cholesky(num_mobilities) {}
 
   SimTK::State state;
-  SimTK::Vector mobility_forces;
+  /// Rows 6b..6b+5: spatial velocity [angular; linear] of body b's origin in Ground per unit u (J_b).
+  Eigen::MatrixXd jacobian;
+  Eigen::MatrixXd mass_matrix;
+  Eigen::MatrixXd jacobian_transpose_inertia;  // J_b^T Phi_b
+  /// In: tau - f(u). Out: the whole right-hand side of M udot = rhs.
+  Eigen::VectorXd generalized_force;
   Eigen::VectorXd friction_force;
+  Eigen::VectorXd udot;
+  Eigen::LLT<Eigen::MatrixXd> cholesky;
 };
 
+Eigen::Vector3d ToEigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+Eigen::Matrix3d ToEigen(const SimTK::Mat33& m) {
+  Eigen::Matrix3d result;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) result(i, j) = m(i, j);
+  }
+  return result;
+}
+
+Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d s;
+  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return s;
+}
+
+/// Forward dynamics of the tree for the q and u already in `ws.state` and the generalized forces in
+/// `ws.generalized_force`: M(q) udot = tau_in + f_elements + sum_b J_b^T (F_b - C_b), where F_b are the
+/// body forces of the system's force elements (gravity, ...), C_b = Phi_b a_coriolis + gyroscopic the
+/// velocity-dependent inertial forces, and M = sum_b J_b^T Phi_b J_b with Phi_b the spatial inertia of
+/// body b about its origin, in Ground. Writes ws.udot; returns false if M is not positive definite.
+/// Allocation-free.
+bool ForwardDynamics(const SimbodyModel& model, SimbodyPlantWorkspace& ws) {
+  const SimTK::State& s = ws.state;
+  model.system.realize(s, SimTK::Stage::Dynamics);
+  const int num_bodies = static_cast<int>(model.parent.size());
+  const int n = static_cast<int>(ws.udot.size());
+  const SimTK::Vector_<SimTK::SpatialVec>& body_forces = model.system.getRigidBodyForces(s, SimTK::Stage::Dynamics);
+  const SimTK::Vector& mobility_forces = model.system.getMobilityForces(s, SimTK::Stage::Dynamics);
+  for (int i = 0; i < n; ++i) ws.generalized_force[i] += mobility_forces[i];
+  ws.mass_matrix.setZero();
+  Eigen::Matrix<double, 6, 6> inertia;
+  Eigen::Matrix<double, 6, 1> net_force;
+  for (int b = 1; b < num_bodies; ++b) {  // rows of Ground (b = 0) stay zero
+    const SimTK::MobilizedBodyIndex body_index(b);
+    const SimTK::MobilizedBody& body = model.matter.getMobilizedBody(body_index);
+    const SimTK::Transform& X_GB = body.getBodyTransform(s);
+    const int p = model.parent[b];
+    const Eigen::Vector3d offset =
+        ToEigen(X_GB.p() - model.matter.getMobilizedBody(SimTK::MobilizedBodyIndex(p)).getBodyTransform(s).p());
+    // J_b = (parent's J shifted from P's origin to B's origin) + this mobilizer's hinge columns.
+    auto J_b = ws.jacobian.middleRows<6>(6 * b);
+    const auto J_p = ws.jacobian.middleRows<6>(6 * p);
+    for (int c = 0; c < n; ++c) {
+      const Eigen::Vector3d w = J_p.col(c).head<3>();
+      J_b.col(c).head<3>() = w;
+      J_b.col(c).tail<3>() = J_p.col(c).tail<3>() + w.cross(offset);
+    }
+    for (int k = 0; k < model.u_count[b]; ++k) {
+      const SimTK::SpatialVec h = body.getHCol(s, SimTK::MobilizerUIndex(k));
+      J_b.col(model.u_begin[b] + k) << h[0][0], h[0][1], h[0][2], h[1][0], h[1][1], h[1][2];
+    }
+    // Spatial inertia about B's origin in Ground: [[I_o, m S(c)], [-m S(c), m 1]] (c: B origin to COM).
+    const SimTK::MassProperties& mass_properties = body.getBodyMassProperties(s);
+    const double m = mass_properties.getMass();
+    const Eigen::Matrix3d R = ToEigen(X_GB.R().asMat33());
+    const Eigen::Vector3d c = R * ToEigen(mass_properties.getMassCenter());
+    const Eigen::Matrix3d S = m * Skew(c);
+    inertia.topLeftCorner<3, 3>() = R * ToEigen(mass_properties.calcInertia().toMat33()) * R.transpose();
+    inertia.topRightCorner<3, 3>() = S;
+    inertia.bottomLeftCorner<3, 3>() = -S;
+    inertia.bottomRightCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
+    ws.jacobian_transpose_inertia.noalias() = J_b.transpose() * inertia;
+    ws.mass_matrix.noalias() += ws.jacobian_transpose_inertia * J_b;
+    const SimTK::SpatialVec& applied = body_forces[b];
+    const SimTK::SpatialVec& inertial = model.matter.getTotalCentrifugalForces(s, body_index);
+    for (int i = 0; i < 3; ++i) {
+      net_force[i] = applied[0][i] - inertial[0][i];
+      net_force[3 + i] = applied[1][i] - inertial[1][i];
+    }
+    ws.generalized_force.noalias() += J_b.transpose() * net_force;
+  }
+  ws.cholesky.compute(ws.mass_matrix);
+  if (ws.cholesky.info() != Eigen::Success) return false;
+  ws.udot = ws.generalized_force;
+  ws.cholesky.solveInPlace(ws.udot);
+  return true;
+}
+
+void SetQU(SimTK::State& state, const double* q, const double* u, int n) {
+  SimTK::Vector& state_q = state.updQ();
+  for (int i = 0; i < n; ++i) state_q[i] = q[i];
+  SimTK::Vector& state_u = state.updU();
+  for (int i = 0; i < n; ++i) state_u[i] = u[i];
+}
+
 std::string Plural(int n, const char* what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); }
+
+/// A fixed, deterministic configuration used by the construction checks (trial 0: the default q).
+double TrialCoordinate(const SimTK::State& default_state, int trial, int i) {
+  return trial == 0 ? default_state.getQ()[i] : (trial == 1 ? 0.3 + 0.11 * i : -0.7 + 0.05 * i);
+}
 
 /// Throws unless qdot = u for every mobilizer: N(q) = I at the default and two further configurations.
 void CheckCoordinateRatesAreSpeeds(const SimbodyModel& model, const SimTK::State& default_state) {
@@ -30,9 +148,7 @@ void CheckCoordinateRatesAreSpeeds(const SimbodyModel& model, const SimTK::State
   SimTK::Vector unit(n, 0.0);
   SimTK::Vector qdot(n, 0.0);
   for (int trial = 0; trial < 3; ++trial) {
-    for (int i = 0; i < n; ++i) {
-      state.updQ()[i] = trial == 0 ? default_state.getQ()[i] : (trial == 1 ? 0.3 + 0.11 * i : -0.7 + 0.05 * i);
-    }
+    for (int i = 0; i < n; ++i) state.updQ()[i] = TrialCoordinate(default_state, trial, i);
     model.system.realize(state, SimTK::Stage::Position);
     for (int j = 0; j < n; ++j) {
       unit = 0.0;
@@ -78,6 +194,16 @@ SimbodyPlant::SimbodyPlant(std::unique_ptr<SimbodyModel> model, std::optional<Jo
     throw std::invalid_argument("SimbodyPlant: per-joint friction has " + Plural(friction_->num_joints(), "joint") +
                                 " but the system has " + Plural(nu, "mobility"));
   }
+  const int num_bodies = model->matter.getNumBodies();
+  model->parent.assign(num_bodies, -1);
+  model->u_begin.assign(num_bodies, 0);
+  model->u_count.assign(num_bodies, 0);
+  for (int b = 1; b < num_bodies; ++b) {
+    const SimTK::MobilizedBody& body = model->matter.getMobilizedBody(SimTK::MobilizedBodyIndex(b));
+    model->parent[b] = body.getParentMobilizedBody().getMobilizedBodyIndex();
+    model->u_begin[b] = body.getFirstUIndex(state);
+    model->u_count[b] = body.getNumU(state);
+  }
   num_mobilities_ = nu;
   default_state_.resize(2 * nu);
   for (int i = 0; i < nu; ++i) {
@@ -85,6 +211,24 @@ SimbodyPlant::SimbodyPlant(std::unique_ptr<SimbodyModel> model, std::optional<Jo
     default_state_[nu + i] = state.getU()[i];
   }
   model_ = std::move(model);
+
+  // Self-check of the allocation-free forward dynamics against Simbody's at two configurations.
+  for (int trial = 1; trial < 3; ++trial) {
+    Eigen::VectorXd q(nu), u(nu), tau(nu);
+    for (int i = 0; i < nu; ++i) {
+      q[i] = TrialCoordinate(model_->default_state, trial, i);
+      u[i] = (trial == 1 ? 0.4 : -0.25) + 0.07 * i;
+      tau[i] = (trial == 1 ? 1.5 : -2.0) + 0.3 * i;
+    }
+    const Eigen::VectorXd expected = CalcReferenceAcceleration(q, u, tau);
+    const Eigen::VectorXd actual = CalcAcceleration(q, u, tau);
+    const double error = (actual - expected).cwiseAbs().maxCoeff();
+    if (!(error <= 1e-8 * (1.0 + expected.cwiseAbs().maxCoeff()))) {
+      throw std::invalid_argument("SimbodyPlant: forward dynamics differs from Simbody's by " + std::to_string(error) +
+                                  " (or the mass matrix is singular); the model uses a feature SimbodyPlant does "
+                                  "not support (e.g. prescribed motion or a massless terminal body)");
+    }
+  }
 
   tau_ = DeclareInputPort("tau", nu);
   q_ = DeclareOutputPort("q", nu, &SimbodyPlant::CalcPositions, DependsOn::Nothing());
@@ -128,12 +272,16 @@ ConstVectorView SimbodyPlant::GetVelocities(const Context& context) const {
   return ConstVectorView(x.data() + num_mobilities_, num_mobilities_);
 }
 
-Eigen::MatrixXd SimbodyPlant::CalcMassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q) const {
-  const int n = num_mobilities_;
-  if (q.size() != n) {
-    throw std::invalid_argument("SimbodyPlant '" + name() + "': CalcMassMatrix needs q of size " + std::to_string(n) +
-                                ", got " + std::to_string(q.size()));
+void SimbodyPlant::CheckSize(const char* method, const char* what, Eigen::Index size) const {
+  if (size != num_mobilities_) {
+    throw std::invalid_argument("SimbodyPlant '" + name() + "': " + method + " needs " + what + " of size " +
+                                std::to_string(num_mobilities_) + ", got " + std::to_string(size));
   }
+}
+
+Eigen::MatrixXd SimbodyPlant::CalcMassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  CheckSize("CalcMassMatrix", "q", q.size());
+  const int n = num_mobilities_;
   SimTK::State state = model_->default_state;
   for (int i = 0; i < n; ++i) state.updQ()[i] = q[i];
   model_->system.realize(state, SimTK::Stage::Position);
@@ -146,12 +294,52 @@ Eigen::MatrixXd SimbodyPlant::CalcMassMatrix(const Eigen::Ref<const Eigen::Vecto
   return result;
 }
 
+Eigen::VectorXd SimbodyPlant::CalcAcceleration(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                               const Eigen::Ref<const Eigen::VectorXd>& u,
+                                               const Eigen::Ref<const Eigen::VectorXd>& tau) const {
+  CheckSize("CalcAcceleration", "q", q.size());
+  CheckSize("CalcAcceleration", "u", u.size());
+  CheckSize("CalcAcceleration", "tau", tau.size());
+  const int n = num_mobilities_;
+  SimbodyPlantWorkspace workspace(model_->default_state, model_->matter.getNumBodies(), n);
+  const Eigen::VectorXd q_copy = q, u_copy = u;
+  SetQU(workspace.state, q_copy.data(), u_copy.data(), n);
+  workspace.generalized_force = tau;
+  if (friction_) {
+    friction_->Calc(u, workspace.friction_force);
+    workspace.generalized_force -= workspace.friction_force;
+  }
+  if (!ForwardDynamics(*model_, workspace)) return Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+  return workspace.udot;
+}
+
+Eigen::VectorXd SimbodyPlant::CalcReferenceAcceleration(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                        const Eigen::Ref<const Eigen::VectorXd>& u,
+                                                        const Eigen::Ref<const Eigen::VectorXd>& tau) const {
+  CheckSize("CalcReferenceAcceleration", "q", q.size());
+  CheckSize("CalcReferenceAcceleration", "u", u.size());
+  CheckSize("CalcReferenceAcceleration", "tau", tau.size());
+  const int n = num_mobilities_;
+  SimTK::State state = model_->default_state;
+  const Eigen::VectorXd q_copy = q, u_copy = u;
+  SetQU(state, q_copy.data(), u_copy.data(), n);
+  Eigen::VectorXd friction_force = Eigen::VectorXd::Zero(n);
+  if (friction_) friction_->Calc(u, friction_force);
+  SimTK::Vector mobility_forces(n);
+  for (int i = 0; i < n; ++i) mobility_forces[i] = tau[i] - friction_force[i];
+  model_->applied_forces.setAllMobilityForces(state, mobility_forces);
+  model_->system.realize(state, SimTK::Stage::Acceleration);
+  Eigen::VectorXd udot(n);
+  for (int i = 0; i < n; ++i) udot[i] = state.getUDot()[i];
+  return udot;
+}
+
 std::unique_ptr<BlockWorkspace> SimbodyPlant::MakeWorkspace() const {
-  auto workspace = std::make_unique<SimbodyPlantWorkspace>(model_->default_state, num_mobilities_);
-  // Warm-up: the first setAllMobilityForces sizes the State's force vector and the first realization
-  // fills the cache; both may allocate, so do them here rather than in the loop.
-  model_->applied_forces.setAllMobilityForces(workspace->state, workspace->mobility_forces);
-  model_->system.realize(workspace->state, SimTK::Stage::Acceleration);
+  auto workspace =
+      std::make_unique<SimbodyPlantWorkspace>(model_->default_state, model_->matter.getNumBodies(), num_mobilities_);
+  // Warm-up: the first realization fills the State's cache entries; do it here rather than in the loop.
+  workspace->generalized_force.setZero();
+  ForwardDynamics(*model_, *workspace);
   return workspace;
 }
 
@@ -160,23 +348,18 @@ void SimbodyPlant::CalcTimeDerivatives(const BlockContext& context, VectorView d
   const int n = num_mobilities_;
   const ConstVectorView x = context.continuous_state();
   const ConstVectorView tau = context.input(tau_);
-  SimTK::State& state = workspace.state;
-  SimTK::Vector& q = state.updQ();
-  for (int i = 0; i < n; ++i) q[i] = x[i];
-  SimTK::Vector& u = state.updU();
-  for (int i = 0; i < n; ++i) u[i] = x[n + i];
+  SetQU(workspace.state, x.data(), x.data() + n, n);
   if (friction_) {
     friction_->Calc(x.tail(n), workspace.friction_force);
-    for (int i = 0; i < n; ++i) workspace.mobility_forces[i] = tau[i] - workspace.friction_force[i];
+    workspace.generalized_force = tau - workspace.friction_force;
   } else {
-    for (int i = 0; i < n; ++i) workspace.mobility_forces[i] = tau[i];
+    workspace.generalized_force = tau;
   }
-  model_->applied_forces.setAllMobilityForces(state, workspace.mobility_forces);
-  model_->system.realize(state, SimTK::Stage::Acceleration);
-  const SimTK::Vector& udot = state.getUDot();
-  for (int i = 0; i < n; ++i) {
-    derivatives[i] = x[n + i];
-    derivatives[n + i] = udot[i];
+  derivatives.head(n) = x.tail(n);
+  if (ForwardDynamics(*model_, workspace)) {
+    derivatives.tail(n) = workspace.udot;
+  } else {
+    derivatives.tail(n).setConstant(std::numeric_limits<double>::quiet_NaN());  // the integrator reports it
   }
 }
 

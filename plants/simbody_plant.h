@@ -23,7 +23,8 @@ struct SimbodyModel;  // plants/simbody_model.h, visible only to plants/*.cpp
 /// (only joints whose generalized speeds are the coordinate rates: pin, slider, ...).
 /// Input "tau" (n): generalized forces (N or N m) held over each tick. Outputs "q" (n) and "qdot" (n):
 /// the current positions and velocities; they read no input (DependsOn::Nothing()), so the plant breaks
-/// algebraic loops. Derivatives: (u, udot) with M(q) udot + c(q, u) + g(q) = tau - f(u).
+/// algebraic loops. Derivatives: (u, udot) with M(q) udot + c(q, u) = tau - f(u) + (forces of the
+/// model's force elements, e.g. gravity).
 ///
 /// Concrete plants (PlanarPointMassPlant, ...) build a SimbodyModel in their .cpp and pass it to the
 /// protected constructor; Simbody types never appear in public headers. Each Context gets its own
@@ -55,16 +56,28 @@ class SimbodyPlant : public Block {
   /// Current u (= qdot) of this plant in `context` (a view into the Context).
   ConstVectorView GetVelocities(const Context& context) const;
 
-  /// Simbody's mass matrix M(q) (n x n, kg or kg m^2). Copies a State: allocates, costs tens of
-  /// microseconds; for tests and setup, not for the control loop. Throws std::invalid_argument if
-  /// q.size() != n.
+  /// Simbody's mass matrix M(q) (n x n, kg or kg m^2, via SimbodyMatterSubsystem::calcM). Allocates;
+  /// for tests and setup, not for the control loop. Throws std::invalid_argument if q.size() != n.
   Eigen::MatrixXd CalcMassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+  /// udot (m/s^2 or rad/s^2) at (q, u) under generalized forces tau, friction included: the same
+  /// allocation-free computation as CalcTimeDerivatives, in a temporary workspace (so this call
+  /// allocates). Throws std::invalid_argument on a size mismatch (all of size n).
+  Eigen::VectorXd CalcAcceleration(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& u,
+                                   const Eigen::Ref<const Eigen::VectorXd>& tau) const;
+  /// The same udot from Simbody's own forward dynamics (realize(Stage::Acceleration), the articulated-body
+  /// method): an independent second method for tests. Allocates. Throws std::invalid_argument on a size
+  /// mismatch.
+  Eigen::VectorXd CalcReferenceAcceleration(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                            const Eigen::Ref<const Eigen::VectorXd>& u,
+                                            const Eigen::Ref<const Eigen::VectorXd>& tau) const;
 
   /// One SimTK::State per Context, created from the system's default state.
   std::unique_ptr<BlockWorkspace> MakeWorkspace() const override;
   /// Writes (u, udot) for the state in `context` and the held input tau: sets q and u into the
-  /// workspace State in place, applies tau - f(u) as mobility forces and realizes Acceleration.
-  /// Allocation-free after the first call on a workspace.
+  /// workspace State in place, realizes it to Stage::Dynamics and solves M(q) udot = tau - f(u) +
+  /// (force elements) - (Coriolis, centrifugal, gyroscopic) with a preallocated Cholesky factorisation
+  /// (Simbody's realize(Acceleration) allocates on every call). Allocation-free. Writes NaN into udot
+  /// if M(q) is not positive definite (the integrator then reports the failure).
   void CalcTimeDerivatives(const BlockContext& context, VectorView derivatives) const override;
 
  protected:
@@ -72,10 +85,13 @@ class SimbodyPlant : public Block {
   /// `friction`, if given, is applied to every mobility (shared coefficients or exactly n per-joint
   /// sets). Throws std::invalid_argument if the system has no mobilities, constraints, auxiliary
   /// continuous state (z), nq != nu, a mobilizer with qdot != u (N(q) != I checked at the default and
-  /// two further configurations), or a per-joint friction list of the wrong size.
+  /// two further configurations), a per-joint friction list of the wrong size, or if the allocation-free
+  /// forward dynamics disagrees with Simbody's realize(Acceleration) at two test states (e.g. prescribed
+  /// motion, or a massless terminal body making M singular).
   SimbodyPlant(std::unique_ptr<SimbodyModel> model, std::optional<JointFriction> friction);
 
  private:
+  void CheckSize(const char* method, const char* what, Eigen::Index size) const;
   void CalcPositions(const BlockContext& context, VectorView q) const;
   void CalcVelocities(const BlockContext& context, VectorView qdot) const;
 
