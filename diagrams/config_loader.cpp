@@ -1,5 +1,6 @@
 #include "diagrams/config_loader.h"
 
+#include <charconv>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -27,10 +28,11 @@ struct Range {
       << (max == kInf ? "inf" : Format(max)) << (max_open || max == kInf ? ")" : "]");
     return s.str();
   }
+  /// Shortest text that reads back as exactly `v` (FlattenConfig output must reproduce the run).
   static std::string Format(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
+    char buffer[64];
+    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), v);
+    return std::string(buffer, result.ptr);
   }
 };
 const Range kPositive{0.0, kInf, true, false};
@@ -242,6 +244,7 @@ class Loader {
   void Apply(const std::string& key, const YAML::Node& value) {
     const std::string where = Where(source_, key);
     if (key == "name") {
+      if (!value.IsScalar()) throw ConfigError(where + ": expected a single name");
       file_.name = value.as<std::string>();
     } else if (key == "threads") {
       const double v = ReadReal(value, where);

@@ -41,19 +41,26 @@ Diagram DiagramBuilder::Build() {
     index_of[&block] = b;
   }
 
-  auto describe_foreign = [](const Block* block) {
-    return block == nullptr ? std::string("a null port") : "block '" + block->name() + "'";
+  // Names a port of a block that may be foreign (never added, or of another builder) or null.
+  auto describe_port = [](const Block* block, bool input, int index) -> std::string {
+    if (block == nullptr) return input ? "a null input port" : "a null output port";
+    const bool valid = index >= 0 && index < (input ? block->num_inputs() : block->num_outputs());
+    const std::string port = valid ? (input ? block->input_name(index) : block->output_name(index))
+                                   : "#" + std::to_string(index);
+    return std::string(input ? "input '" : "output '") + (block->name().empty() ? "(unnamed block)" : block->name()) +
+           "." + port + "'";
   };
   std::vector<std::vector<OutputPort>> sources(n);
   for (int b = 0; b < n; ++b) sources[b].assign(blocks_[b]->num_inputs(), OutputPort{});
   for (const auto& [from, to] : connections_) {
-    if (from.block == nullptr || index_of.count(from.block) == 0) {
-      throw std::invalid_argument("Connect: the output side is " + describe_foreign(from.block) +
-                                  ", which was not added to this builder");
-    }
-    if (to.block == nullptr || index_of.count(to.block) == 0) {
-      throw std::invalid_argument("Connect: the input side is " + describe_foreign(to.block) +
-                                  ", which was not added to this builder");
+    const bool from_known = from.block != nullptr && index_of.count(from.block) != 0;
+    const bool to_known = to.block != nullptr && index_of.count(to.block) != 0;
+    if (!from_known || !to_known) {
+      const std::string connection = "Connect(" + describe_port(from.block, false, from.index) + " -> " +
+                                     describe_port(to.block, true, to.index) + "): ";
+      const bool null_side = !from_known ? from.block == nullptr : to.block == nullptr;
+      throw std::invalid_argument(connection + "the " + (!from_known ? "output" : "input") + " side " +
+                                  (null_side ? "is a null port" : "belongs to a block that was not added to this builder"));
     }
     const int out_size = from.block->output_size(from.index);
     const int in_size = to.block->input_size(to.index);

@@ -1,5 +1,6 @@
 #include "diagrams/results_report.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -117,6 +118,29 @@ std::string TableMarkdown(const ScenarioFile& file, const std::vector<RunResult>
     out += fmt::format("| {:g} | {} | {} | {} | {} | {} |\n", rate, Number(error_by_rate[{rate, kConst}].value()),
                        Number(error_by_rate[{rate, kGp}].value()), Number(wc), Number(wg),
                        std::isfinite(wc) && std::isfinite(wg) ? fmt::format("{:.1f}%", 100.0 * (1.0 - wg / wc)) : "-");
+  }
+
+  // Mean |w| per learning rate at each noise level (the Fig. 2 claim, level by level).
+  std::map<std::pair<double, double>, std::array<Mean, 3>> offset_by_rate_noise;
+  for (const RunResult& r : results) {
+    offset_by_rate_noise[{r.config.learning_rate, r.config.noise_std}][static_cast<int>(r.config.variant)].Add(
+        r.mean_abs_offset);
+  }
+  out += "\n## Mean abs w [N] per learning rate and noise level: CONST / GP+CONST (drop)\n\n| learning rate |";
+  for (auto it = noises.rbegin(); it != noises.rend(); ++it) out += fmt::format(" noise {:g} |", *it);
+  out += "\n|---|";
+  for (std::size_t i = 0; i < noises.size(); ++i) out += "---|";
+  out += "\n";
+  for (double rate : rates) {
+    out += fmt::format("| {:g} |", rate);
+    for (auto it = noises.rbegin(); it != noises.rend(); ++it) {
+      const auto& cell = offset_by_rate_noise[{rate, *it}];
+      const double wc = cell[kConst].value();
+      const double wg = cell[kGp].value();
+      out += fmt::format(" {} / {} ({}) |", Number(wc, 3), Number(wg, 3),
+                         std::isfinite(wc) && std::isfinite(wg) ? fmt::format("{:.0f}%", 100.0 * (1.0 - wg / wc)) : "-");
+    }
+    out += "\n";
   }
 
   out += "\n## Mean abs w [N] per noise level\n\n| noise level | CONST | GP+CONST |\n|---|---|---|\n";

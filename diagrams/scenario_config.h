@@ -30,6 +30,7 @@ struct ScenarioConfig {
   /// The planar study's defaults (diagrams/scenarios/planar_table1.yaml spells them out).
   ScenarioConfig() {
     gp.hyperparameters.smoothing = 0.5;
+    gp.hyperparameters.step_size = 1.0;
     gp.initial = GpHyperparameters{10.0, 3.0, 1.0};
   }
   std::string scenario = "planar";  ///< which provided diagram to build

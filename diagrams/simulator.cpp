@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace idlearn {
 
@@ -13,6 +14,12 @@ Simulator::Simulator(const Diagram& diagram, SimulatorOptions options)
   if (!(tick_period_sec_ > 0.0)) {
     throw std::invalid_argument(
         "Simulator: no tick period; the diagram has no periodic update, so set SimulatorOptions::tick_period_sec > 0");
+  }
+  // Update periods are counted in the diagram's base ticks: another tick would run them at the wrong rate.
+  if (diagram.tick_period_sec() > 0.0 && tick_period_sec_ != diagram.tick_period_sec()) {
+    throw std::invalid_argument("Simulator: SimulatorOptions::tick_period_sec = " + std::to_string(tick_period_sec_) +
+                                " s differs from the diagram's base tick " + std::to_string(diagram.tick_period_sec()) +
+                                " s (its shortest update period); leave it 0 for diagrams with periodic updates");
   }
 }
 

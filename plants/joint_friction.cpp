@@ -55,10 +55,11 @@ double JointFriction::Evaluate(const Params& p, double v) {
 
 void JointFriction::Calc(const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> force) const {
   if (force.size() != v.size() || (!shared_ && v.size() != static_cast<Eigen::Index>(params_.size()))) {
-    throw std::invalid_argument("JointFriction::Calc: velocity size " + std::to_string(v.size()) + " and force size " +
-                                std::to_string(force.size()) + " must be equal" +
-                                (shared_ ? std::string() : " and equal to the " + std::to_string(params_.size()) +
-                                                               " joints with coefficients"));
+    throw std::invalid_argument(
+        "JointFriction::Calc: velocity size " + std::to_string(v.size()) + " and force size " +
+        std::to_string(force.size()) + " must be equal" +
+        (shared_ ? std::string()
+                 : " and equal to the " + std::to_string(params_.size()) + " joints with coefficients"));
   }
   if (shared_) {
     const Params& p = params_.front();

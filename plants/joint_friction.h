@@ -8,9 +8,8 @@
 /// The defaults suit a 5 kg planar point mass moving at about 0.5 m/s: b = 2.0 N s/m, Fc = 1.0 N,
 /// Fs = 1.5 N, vs = 0.1 m/s, v_eps = 0.01 m/s.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace idlearn {
 
@@ -21,11 +20,11 @@ class JointFriction {
  public:
   /// Coefficients of one joint (units for a prismatic joint; N -> N m, m -> rad for a revolute one).
   struct Params {
-    double viscous = 2.0;             ///< b, N s/m, >= 0
-    double coulomb = 1.0;             ///< Fc, N, >= 0 (friction level at speeds well above vs)
-    double static_friction = 1.5;     ///< Fs, N, >= Fc (breakaway level, reached near |v| ~ a few v_eps)
-    double stribeck_velocity = 0.1;   ///< vs, m/s, > 0 (speed over which Fs decays to Fc)
-    double smoothing_velocity = 0.01; ///< v_eps, m/s, > 0 (width of the tanh that replaces sign(v))
+    double viscous = 2.0;              ///< b, N s/m, >= 0
+    double coulomb = 1.0;              ///< Fc, N, >= 0 (friction level at speeds well above vs)
+    double static_friction = 1.5;      ///< Fs, N, >= Fc (breakaway level, reached near |v| ~ a few v_eps)
+    double stribeck_velocity = 0.1;    ///< vs, m/s, > 0 (speed over which Fs decays to Fc)
+    double smoothing_velocity = 0.01;  ///< v_eps, m/s, > 0 (width of the tanh that replaces sign(v))
   };
 
   /// Default coefficients (Params{}) shared by every joint.

@@ -41,8 +41,9 @@ std::unique_ptr<SimbodyModel> BuildModel(double mass_kg) {
 PlanarPointMassPlant::PlanarPointMassPlant() : PlanarPointMassPlant(Params{}) {}
 
 PlanarPointMassPlant::PlanarPointMassPlant(const Params& params)
-    : SimbodyPlant(BuildModel(Validated(params).mass_kg),
-                   params.enable_friction ? std::optional<JointFriction>(JointFriction(params.friction)) : std::nullopt),
+    : SimbodyPlant(
+          [mass_kg = Validated(params).mass_kg] { return BuildModel(mass_kg); },
+          params.enable_friction ? std::optional<JointFriction>(JointFriction(params.friction)) : std::nullopt),
       params_(params) {}
 
 }  // namespace idlearn

@@ -27,7 +27,7 @@ class PlanarPointMassPlant final : public SimbodyPlant {
   /// The paper's system with default Params (m = 5 kg, friction on).
   PlanarPointMassPlant();
   /// Builds the Simbody system. Throws std::invalid_argument naming the field and its allowed range
-  /// for a non-positive or non-finite mass or invalid friction coefficients.
+  /// for a non-positive or non-finite mass, or (with enable_friction) invalid friction coefficients.
   explicit PlanarPointMassPlant(const Params& params);
 
   const Params& params() const { return params_; }

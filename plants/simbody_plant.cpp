@@ -1,13 +1,13 @@
 #include "plants/simbody_plant.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
-
-#include <Eigen/Cholesky>
 
 #include "plants/simbody_model.h"
 
@@ -26,9 +26,13 @@ namespace {
 /// Scratch memory of one Context: its own SimTK::State and the forward-dynamics buffers.
 class SimbodyPlantWorkspace final : public BlockWorkspace {
  public:
-  SimbodyPlantWorkspace(const SimTK::State& default_state, int num_bodies, int num_mobilities)
-      : state(default_state),
-        jacobian(Eigen::MatrixXd::Zero(6 * num_bodies, num_mobilities)),
+  /// Uses `own_model` if given, else the plant's `shared_model` (only for single-threaded scratch use).
+  SimbodyPlantWorkspace(std::unique_ptr<const SimbodyModel> own_model, const SimbodyModel* shared_model,
+                        int num_mobilities)
+      : owned_model(std::move(own_model)),
+        model(owned_model ? owned_model.get() : shared_model),
+        state(model->default_state),
+        jacobian(Eigen::MatrixXd::Zero(6 * model->matter.getNumBodies(), num_mobilities)),
         mass_matrix(num_mobilities, num_mobilities),
         jacobian_transpose_inertia(num_mobilities, 6),
         generalized_force(num_mobilities),
@@ -36,6 +40,9 @@ class SimbodyPlantWorkspace final : public BlockWorkspace {
         udot(num_mobilities),
         cholesky(num_mobilities) {}
 
+  /// This Context's own Simbody system (null for the plant's scratch evaluations, which use the plant's).
+  std::unique_ptr<const SimbodyModel> owned_model;
+  const SimbodyModel* model;
   SimTK::State state;
   /// Rows 6b..6b+5: spatial velocity [angular; linear] of body b's origin in Ground per unit u (J_b).
   Eigen::MatrixXd jacobian;
@@ -165,14 +172,12 @@ void CheckCoordinateRatesAreSpeeds(const SimbodyModel& model, const SimTK::State
   }
 }
 
-}  // namespace
-
-SimbodyPlant::SimbodyPlant(std::unique_ptr<SimbodyModel> model, std::optional<JointFriction> friction)
-    : friction_(std::move(friction)) {
-  if (!model) throw std::invalid_argument("SimbodyPlant: the Simbody model must not be null");
-  model->default_state = model->system.realizeTopology();
-  model->system.realizeModel(model->default_state);
-  const SimTK::State& state = model->default_state;
+/// Realizes `model`'s topology and fills its default state and tree indexing. Throws
+/// std::invalid_argument for a system SimbodyPlant does not support.
+void PrepareModel(SimbodyModel& model) {
+  model.default_state = model.system.realizeTopology();
+  model.system.realizeModel(model.default_state);
+  const SimTK::State& state = model.default_state;
   const int nq = state.getNQ();
   const int nu = state.getNU();
   if (nu < 1) throw std::invalid_argument("SimbodyPlant: the Simbody system has no mobilities (needs >= 1)");
@@ -180,29 +185,46 @@ SimbodyPlant::SimbodyPlant(std::unique_ptr<SimbodyModel> model, std::optional<Jo
     throw std::invalid_argument("SimbodyPlant: the Simbody system has " + Plural(nq, "coordinate") + " but " +
                                 Plural(nu, "speed") + "; only joints with qdot = u (pin, slider, ...) are supported");
   }
-  if (model->matter.getNumConstraints() != 0) {
+  if (model.matter.getNumConstraints() != 0) {
     throw std::invalid_argument("SimbodyPlant: the Simbody system has " +
-                                Plural(model->matter.getNumConstraints(), "constraint") + "; none are supported");
+                                Plural(model.matter.getNumConstraints(), "constraint") + "; none are supported");
   }
   if (state.getNZ() != 0) {
     throw std::invalid_argument("SimbodyPlant: the Simbody system has " +
                                 Plural(state.getNZ(), "auxiliary continuous state variable") +
                                 " (z); only (q, u) are integrated");
   }
+  const int num_bodies = model.matter.getNumBodies();
+  model.parent.assign(num_bodies, -1);
+  model.u_begin.assign(num_bodies, 0);
+  model.u_count.assign(num_bodies, 0);
+  for (int b = 1; b < num_bodies; ++b) {
+    const SimTK::MobilizedBody& body = model.matter.getMobilizedBody(SimTK::MobilizedBodyIndex(b));
+    model.parent[b] = body.getParentMobilizedBody().getMobilizedBodyIndex();
+    model.u_begin[b] = body.getFirstUIndex(state);
+    model.u_count[b] = body.getNumU(state);
+  }
+}
+
+/// A prepared model from `factory`; throws std::invalid_argument if it returns null.
+std::unique_ptr<SimbodyModel> BuildPreparedModel(const SimbodyModelFactory& factory) {
+  std::unique_ptr<SimbodyModel> model = factory ? factory() : nullptr;
+  if (!model) throw std::invalid_argument("SimbodyPlant: the Simbody model factory must return a model");
+  PrepareModel(*model);
+  return model;
+}
+
+}  // namespace
+
+SimbodyPlant::SimbodyPlant(SimbodyModelFactory build_model, std::optional<JointFriction> friction)
+    : build_model_(std::move(build_model)), friction_(std::move(friction)) {
+  std::unique_ptr<SimbodyModel> model = BuildPreparedModel(build_model_);
+  const SimTK::State& state = model->default_state;
+  const int nu = state.getNU();
   CheckCoordinateRatesAreSpeeds(*model, state);
   if (friction_ && friction_->num_joints() != 0 && friction_->num_joints() != nu) {
     throw std::invalid_argument("SimbodyPlant: per-joint friction has " + Plural(friction_->num_joints(), "joint") +
                                 " but the system has " + Plural(nu, "mobility"));
-  }
-  const int num_bodies = model->matter.getNumBodies();
-  model->parent.assign(num_bodies, -1);
-  model->u_begin.assign(num_bodies, 0);
-  model->u_count.assign(num_bodies, 0);
-  for (int b = 1; b < num_bodies; ++b) {
-    const SimTK::MobilizedBody& body = model->matter.getMobilizedBody(SimTK::MobilizedBodyIndex(b));
-    model->parent[b] = body.getParentMobilizedBody().getMobilizedBodyIndex();
-    model->u_begin[b] = body.getFirstUIndex(state);
-    model->u_count[b] = body.getNumU(state);
   }
   num_mobilities_ = nu;
   default_state_.resize(2 * nu);
@@ -301,15 +323,15 @@ Eigen::VectorXd SimbodyPlant::CalcAcceleration(const Eigen::Ref<const Eigen::Vec
   CheckSize("CalcAcceleration", "u", u.size());
   CheckSize("CalcAcceleration", "tau", tau.size());
   const int n = num_mobilities_;
-  SimbodyPlantWorkspace workspace(model_->default_state, model_->matter.getNumBodies(), n);
-  const Eigen::VectorXd q_copy = q, u_copy = u;
-  SetQU(workspace.state, q_copy.data(), u_copy.data(), n);
+  SimbodyPlantWorkspace workspace(nullptr, model_.get(), n);
+  SetQU(workspace.state, q.data(), u.data(), n);
   workspace.generalized_force = tau;
   if (friction_) {
     friction_->Calc(u, workspace.friction_force);
     workspace.generalized_force -= workspace.friction_force;
   }
-  if (!ForwardDynamics(*model_, workspace)) return Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+  if (!ForwardDynamics(*model_, workspace))
+    return Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
   return workspace.udot;
 }
 
@@ -321,8 +343,7 @@ Eigen::VectorXd SimbodyPlant::CalcReferenceAcceleration(const Eigen::Ref<const E
   CheckSize("CalcReferenceAcceleration", "tau", tau.size());
   const int n = num_mobilities_;
   SimTK::State state = model_->default_state;
-  const Eigen::VectorXd q_copy = q, u_copy = u;
-  SetQU(state, q_copy.data(), u_copy.data(), n);
+  SetQU(state, q.data(), u.data(), n);
   Eigen::VectorXd friction_force = Eigen::VectorXd::Zero(n);
   if (friction_) friction_->Calc(u, friction_force);
   SimTK::Vector mobility_forces(n);
@@ -335,11 +356,10 @@ Eigen::VectorXd SimbodyPlant::CalcReferenceAcceleration(const Eigen::Ref<const E
 }
 
 std::unique_ptr<BlockWorkspace> SimbodyPlant::MakeWorkspace() const {
-  auto workspace =
-      std::make_unique<SimbodyPlantWorkspace>(model_->default_state, model_->matter.getNumBodies(), num_mobilities_);
+  auto workspace = std::make_unique<SimbodyPlantWorkspace>(BuildPreparedModel(build_model_), nullptr, num_mobilities_);
   // Warm-up: the first realization fills the State's cache entries; do it here rather than in the loop.
   workspace->generalized_force.setZero();
-  ForwardDynamics(*model_, *workspace);
+  ForwardDynamics(*workspace->model, *workspace);
   return workspace;
 }
 
@@ -356,7 +376,7 @@ void SimbodyPlant::CalcTimeDerivatives(const BlockContext& context, VectorView d
     workspace.generalized_force = tau;
   }
   derivatives.head(n) = x.tail(n);
-  if (ForwardDynamics(*model_, workspace)) {
+  if (ForwardDynamics(*workspace.model, workspace)) {
     derivatives.tail(n) = workspace.udot;
   } else {
     derivatives.tail(n).setConstant(std::numeric_limits<double>::quiet_NaN());  // the integrator reports it

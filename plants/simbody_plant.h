@@ -6,10 +6,10 @@
 /// per mobility, subtracted from the input: the system is driven by tau - f(u). Units per joint: N and
 /// m/s (prismatic; b in N s/m) or N m and rad/s (revolute; b in N m s/rad). See plants/joint_friction.h.
 
+#include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <optional>
-
-#include <Eigen/Core>
 
 #include "blocks/block.h"
 #include "blocks/context.h"
@@ -19,6 +19,9 @@ namespace idlearn {
 
 struct SimbodyModel;  // plants/simbody_model.h, visible only to plants/*.cpp
 
+/// Builds a fresh, identical Simbody model each call (bodies, mobilizers, force elements).
+using SimbodyModelFactory = std::function<std::unique_ptr<SimbodyModel>()>;
+
 /// A Simbody plant as a block. Continuous state x = (q, u), size 2n for n mobilities, with qdot = u
 /// (only joints whose generalized speeds are the coordinate rates: pin, slider, ...).
 /// Input "tau" (n): generalized forces (N or N m) held over each tick. Outputs "q" (n) and "qdot" (n):
@@ -26,9 +29,11 @@ struct SimbodyModel;  // plants/simbody_model.h, visible only to plants/*.cpp
 /// algebraic loops. Derivatives: (u, udot) with M(q) udot + c(q, u) = tau - f(u) + (forces of the
 /// model's force elements, e.g. gravity).
 ///
-/// Concrete plants (PlanarPointMassPlant, ...) build a SimbodyModel in their .cpp and pass it to the
-/// protected constructor; Simbody types never appear in public headers. Each Context gets its own
-/// SimTK::State (in the block's workspace) that is updated in place, never copied per call.
+/// Concrete plants (PlanarPointMassPlant, ...) pass a factory of their SimbodyModel (built in their
+/// .cpp) to the protected constructor; Simbody types never appear in public headers. Each Context's
+/// workspace holds its own SimTK::System and State, updated in place and never copied per call: a Simbody
+/// System keeps per-call scratch of its own (the force subsystem's task points at the State being
+/// realized), so Contexts running in parallel threads must not share one.
 class SimbodyPlant : public Block {
  public:
   ~SimbodyPlant() override;
@@ -62,7 +67,8 @@ class SimbodyPlant : public Block {
   /// udot (m/s^2 or rad/s^2) at (q, u) under generalized forces tau, friction included: the same
   /// allocation-free computation as CalcTimeDerivatives, in a temporary workspace (so this call
   /// allocates). Throws std::invalid_argument on a size mismatch (all of size n).
-  Eigen::VectorXd CalcAcceleration(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& u,
+  Eigen::VectorXd CalcAcceleration(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                   const Eigen::Ref<const Eigen::VectorXd>& u,
                                    const Eigen::Ref<const Eigen::VectorXd>& tau) const;
   /// The same udot from Simbody's own forward dynamics (realize(Stage::Acceleration), the articulated-body
   /// method): an independent second method for tests. Allocates. Throws std::invalid_argument on a size
@@ -88,13 +94,15 @@ class SimbodyPlant : public Block {
   /// two further configurations), a per-joint friction list of the wrong size, or if the allocation-free
   /// forward dynamics disagrees with Simbody's realize(Acceleration) at two test states (e.g. prescribed
   /// motion, or a massless terminal body making M singular).
-  SimbodyPlant(std::unique_ptr<SimbodyModel> model, std::optional<JointFriction> friction);
+  /// `build_model` is called once here and once per Context (workspace).
+  SimbodyPlant(SimbodyModelFactory build_model, std::optional<JointFriction> friction);
 
  private:
   void CheckSize(const char* method, const char* what, Eigen::Index size) const;
   void CalcPositions(const BlockContext& context, VectorView q) const;
   void CalcVelocities(const BlockContext& context, VectorView qdot) const;
 
+  SimbodyModelFactory build_model_;
   std::unique_ptr<const SimbodyModel> model_;
   std::optional<JointFriction> friction_;
   int num_mobilities_ = 0;

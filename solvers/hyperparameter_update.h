@@ -18,7 +18,7 @@ struct HyperparameterUpdateSettings {
   int gradient_steps = 1;
   /// Step in log-hyperparameter space per unit gradient of the MEAN log likelihood (gradient / n), > 0.
   /// Each component of a step is clipped to +-kMaxLogStep.
-  double step_size = 1.0;
+  double step_size = 0.5;
   /// Componentwise bounds (each finite, > 0, lower <= upper) that every trial theta is clamped to.
   GpHyperparameters lower{1e-4, 1e-4, 1e-3};
   GpHyperparameters upper{1e3, 1e3, 1e3};

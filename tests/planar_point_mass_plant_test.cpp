@@ -1,5 +1,8 @@
 #include "plants/planar_point_mass_plant.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -7,9 +10,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 
 #include "blocks/block.h"
 #include "blocks/context.h"
@@ -25,8 +25,8 @@ constexpr double kMass = 5.0;
 constexpr double kViscous = 2.0, kCoulomb = 1.0, kStatic = 1.5, kStribeck = 0.1, kSmoothing = 0.01;
 
 double ReferenceFriction(double v) {
-  return kViscous * v + (kCoulomb + (kStatic - kCoulomb) * std::exp(-(v / kStribeck) * (v / kStribeck))) *
-                            std::tanh(v / kSmoothing);
+  return kViscous * v +
+         (kCoulomb + (kStatic - kCoulomb) * std::exp(-(v / kStribeck) * (v / kStribeck))) * std::tanh(v / kSmoothing);
 }
 
 /// Test source: outputs its discrete state "value" (set by the test), reading no input.
@@ -106,8 +106,8 @@ TEST(PlanarPointMassPlantTest, FrictionlessAccelerationIsTorqueOverMass) {
 
 TEST(PlanarPointMassPlantTest, OtherMassScalesTheAcceleration) {
   DerivativeRig rig(Frictionless(2.5));
-  const Eigen::Vector4d xdot = rig.Derivatives(Eigen::Vector2d(0.3, -0.2), Eigen::Vector2d(0.1, 0.4),
-                                               Eigen::Vector2d(5.0, -1.0));
+  const Eigen::Vector4d xdot =
+      rig.Derivatives(Eigen::Vector2d(0.3, -0.2), Eigen::Vector2d(0.1, 0.4), Eigen::Vector2d(5.0, -1.0));
   EXPECT_NEAR(xdot[2], 2.0, 1e-13);
   EXPECT_NEAR(xdot[3], -0.4, 1e-13);
 }
@@ -190,8 +190,8 @@ Eigen::Vector4d Simulate(const PlanarPointMassPlant::Params& params, const Eigen
 TEST(PlanarPointMassPlantTest, ConstantForceIntegratesToParabola) {
   const Eigen::Vector2d q0(0.4, -1.2), u0(0.5, 0.25), tau(3.0, -7.5);
   const double t = 5.0;
-  const Eigen::Vector4d x = Simulate<SwitchedTorque>(Frictionless(), q0, u0, t, Eigen::VectorXd(tau),
-                                                     Eigen::VectorXd(tau), std::int64_t{0});
+  const Eigen::Vector4d x =
+      Simulate<SwitchedTorque>(Frictionless(), q0, u0, t, Eigen::VectorXd(tau), Eigen::VectorXd(tau), std::int64_t{0});
   for (int i = 0; i < 2; ++i) {
     const double a = tau[i] / kMass;
     const double q_expected = q0[i] + u0[i] * t + 0.5 * a * t * t;
@@ -222,9 +222,9 @@ TEST(PlanarPointMassPlantTest, ViscousCoulombPhaseMatchesClosedForm) {
   // With u0 = 0.5 m/s, u(0.3 s) ~ 0.389 m/s. The y axis starts and stays at rest (f(0) = 0).
   const Eigen::Vector2d q0(1.0, -0.5), u0(0.5, 0.0);
   const double t = 0.3;
-  const Eigen::Vector4d x = Simulate<SwitchedTorque>(PlanarPointMassPlant::Params{}, q0, u0, t,
-                                                     Eigen::VectorXd(Eigen::Vector2d::Zero()),
-                                                     Eigen::VectorXd(Eigen::Vector2d::Zero()), std::int64_t{0});
+  const Eigen::Vector4d x =
+      Simulate<SwitchedTorque>(PlanarPointMassPlant::Params{}, q0, u0, t, Eigen::VectorXd(Eigen::Vector2d::Zero()),
+                               Eigen::VectorXd(Eigen::Vector2d::Zero()), std::int64_t{0});
   const double c = u0[0] + kCoulomb / kViscous, decay = std::exp(-kViscous * t / kMass);
   const double u_expected = c * decay - kCoulomb / kViscous;
   const double q_expected = q0[0] + kMass / kViscous * c * (1.0 - decay) - kCoulomb / kViscous * t;

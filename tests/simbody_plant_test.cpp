@@ -2,15 +2,15 @@
 // cannot build a Simbody model themselves: Simbody headers are compiled only inside plants/).
 #include "plants/simbody_plant.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <cmath>
 #include <memory>
 #include <random>
 #include <stdexcept>
 #include <thread>
 #include <vector>
-
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 
 #include "blocks/block.h"
 #include "blocks/context.h"
@@ -141,6 +141,38 @@ TEST(SimbodyPlantTest, ContextsDoNotShareSimbodyState) {
   EXPECT_NEAR(xb[3], 8.0 / 5.0, 1e-14);
   EXPECT_LT(xa[2], 1.0 / 5.0);  // friction opposes u_x > 0
   EXPECT_GT(xa[3], 2.0 / 5.0);  // and u_y < 0
+}
+
+TEST(SimbodyPlantTest, AllocationFreeDynamicsAgreeWithSimbodyForwardDynamics) {
+  // CalcAcceleration (the derivative path) vs CalcReferenceAcceleration (Simbody's realize(Acceleration))
+  // vs the closed form (tau - f(u)) / m, with f evaluated here from the default coefficients.
+  Rig rig(PlanarPointMassPlant::Params{});
+  auto context = rig.diagram->CreateContext();
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Vector2d q(3.0 * uniform(rng), 3.0 * uniform(rng));
+    const Eigen::Vector2d u(0.6 * uniform(rng), 0.05 * uniform(rng));
+    const Eigen::Vector2d tau(8.0 * uniform(rng), 8.0 * uniform(rng));
+    const Eigen::VectorXd fast = rig.plant->CalcAcceleration(q, u, tau);
+    const Eigen::VectorXd reference = rig.plant->CalcReferenceAcceleration(q, u, tau);
+    rig.plant->SetState(*context, q, u);
+    context->SetDiscreteState(*rig.source, rig.source->value(), tau);
+    const Eigen::Vector4d xdot = Derivatives(rig, *context);
+    for (int i = 0; i < 2; ++i) {
+      const double v = u[i];
+      const double f = 2.0 * v + (1.0 + 0.5 * std::exp(-(v / 0.1) * (v / 0.1))) * std::tanh(v / 0.01);
+      const double expected = (tau[i] - f) / 5.0;
+      EXPECT_NEAR(reference[i], expected, 1e-13 * (1.0 + std::abs(expected)));
+      EXPECT_NEAR(fast[i], expected, 1e-13 * (1.0 + std::abs(expected)));
+      EXPECT_EQ(xdot[2 + i], fast[i]);
+    }
+  }
+  EXPECT_THROW(rig.plant->CalcAcceleration(Eigen::Vector3d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()),
+               std::invalid_argument);
+  EXPECT_THROW(
+      rig.plant->CalcReferenceAcceleration(Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector3d::Zero()),
+      std::invalid_argument);
 }
 
 TEST(SimbodyPlantTest, DerivativesDoNotAllocate) {

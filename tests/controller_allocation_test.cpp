@@ -1,0 +1,93 @@
+// The real-time property of the control loop: after Initialize(), a tick performs no heap allocation.
+
+#include <cstdint>
+#include <iostream>
+
+#include <gtest/gtest.h>
+
+#include "blocks/context.h"
+#include "diagrams/diagram.h"
+#include "diagrams/planar_scenario.h"
+#include "diagrams/scenario_config.h"
+#include "diagrams/simulator.h"
+#include "tests/allocation_counter.h"
+
+namespace idlearn {
+namespace {
+
+constexpr int kWarmUpTicks = 60;  // > the 50-point window: the GP predicts and refits every tick
+constexpr int kMeasuredTicks = 100;
+
+ScenarioConfig GpConstConfig() {
+  ScenarioConfig config;  // the planar study's defaults
+  config.variant = ControllerVariant::kGpConst;
+  config.noise_std = 1e-4;
+  return config;
+}
+
+std::int64_t HyperparameterUpdates(const GaussianProcessErrorModel& gp, const Context& context) {
+  return gp.AcceptedUpdates(context) + gp.RejectedUpdates(context);
+}
+
+TEST(ControllerAllocationTest, ControllerBlocksDoNotAllocatePerTick) {
+  const PlanarScenario scenario(GpConstConfig());
+  const Diagram& diagram = scenario.diagram();
+  const GaussianProcessErrorModel* gp = scenario.error_model();
+  ASSERT_NE(gp, nullptr);
+  SimulatorOptions options;
+  options.integrator = GpConstConfig().integrator;
+  Simulator simulator(diagram, options);
+  scenario.SetInitialConditions(simulator.context());
+  simulator.Initialize();
+  for (int k = 0; k < kWarmUpTicks; ++k) simulator.Step();
+  Context& context = simulator.context();
+  ASSERT_EQ(gp->WindowCount(context), 50);
+  const std::int64_t updates_before = HyperparameterUpdates(*gp, context);
+
+  const double dt = diagram.tick_period_sec();
+  std::int64_t allocations = 0;
+  {
+    idlearn::testing::ScopedAllocationCounter counter;
+    for (std::int64_t k = kWarmUpTicks; k < kWarmUpTicks + kMeasuredTicks; ++k) {
+      context.SetTick(k, static_cast<double>(k) * dt);
+      diagram.EvaluateOutputs(context);
+      diagram.ApplyDiscreteUpdates(context);
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0) << "heap allocations in " << kMeasuredTicks << " controller ticks";
+  // The measured ticks did run the GP's prediction, window slide and hyperparameter step.
+  EXPECT_EQ(HyperparameterUpdates(*gp, context) - updates_before, 2 * kMeasuredTicks);
+  EXPECT_TRUE(context.output(diagram.GetBlock("gp").output("psi")).allFinite());
+}
+
+TEST(ControllerAllocationTest, SimulatorStepWithPlantIntegrationDoesNotAllocate) {
+  const PlanarScenario scenario(GpConstConfig());
+  const GaussianProcessErrorModel* gp = scenario.error_model();
+  ASSERT_NE(gp, nullptr);
+  SimulatorOptions options;
+  options.integrator = GpConstConfig().integrator;
+  Simulator simulator(scenario.diagram(), options);
+  scenario.SetInitialConditions(simulator.context());
+  simulator.Initialize();
+  for (int k = 0; k < kWarmUpTicks; ++k) simulator.Step();
+  ASSERT_EQ(gp->WindowCount(simulator.context()), 50);
+  const std::int64_t steps_before = simulator.integrator_statistics().steps;
+
+  std::int64_t allocations = 0;
+  {
+    idlearn::testing::ScopedAllocationCounter counter;
+    for (int k = 0; k < kMeasuredTicks; ++k) simulator.Step();
+    allocations = counter.count();
+  }
+  if (allocations != 0) {
+    std::cerr << "[ controller_allocation ] Simulator::Step allocated " << allocations << " times in "
+              << kMeasuredTicks << " ticks (" << static_cast<double>(allocations) / kMeasuredTicks << " per tick)\n";
+  }
+  EXPECT_EQ(allocations, 0) << "heap allocations in " << kMeasuredTicks << " ticks of Simulator::Step";
+  EXPECT_GT(simulator.integrator_statistics().steps, steps_before);  // the plant was integrated
+  EXPECT_EQ(simulator.context().tick(), kWarmUpTicks + kMeasuredTicks);
+}
+
+}  // namespace
+}  // namespace idlearn

@@ -1,0 +1,374 @@
+#include "blocks/gaussian_process_error_model.h"
+
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <initializer_list>
+#include <limits>
+#include <memory>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <gtest/gtest.h>
+
+#include "blocks/adder.h"
+#include "blocks/block.h"
+#include "blocks/context.h"
+#include "blocks/diagonal_inertia_model.h"
+#include "diagrams/diagram.h"
+#include "diagrams/diagram_builder.h"
+#include "diagrams/simulator.h"
+
+namespace idlearn {
+namespace {
+
+constexpr double kDt = 0.01;
+constexpr int kJoints = 2;
+const Eigen::Vector2d kInertia(2.5, 1.5);
+
+/// Smooth, distinct per-tick signals for every input of the GP block, with optional corruptions.
+struct Script {
+  std::set<std::int64_t> nan_actual_ticks;  // qdd_actual is NaN at these ticks
+  std::int64_t perturbed_tau_tick = -1;      // tau is changed at this tick only
+  Eigen::VectorXd Q(std::int64_t k) const {
+    const double t = static_cast<double>(k);
+    return Eigen::Vector2d(0.5 * std::sin(0.31 * t), 0.4 * std::cos(0.23 * t));
+  }
+  Eigen::VectorXd Qdot(std::int64_t k) const {
+    const double t = static_cast<double>(k);
+    return Eigen::Vector2d(0.8 * std::cos(0.31 * t), -0.3 * std::sin(0.23 * t));
+  }
+  Eigen::VectorXd QddDesired(std::int64_t k) const {
+    const double t = static_cast<double>(k);
+    return Eigen::Vector2d(-0.2 * std::sin(0.17 * t), 0.3 * std::cos(0.11 * t));
+  }
+  Eigen::VectorXd QddActual(std::int64_t k) const {
+    const double t = static_cast<double>(k);
+    if (nan_actual_ticks.count(k)) return Eigen::Vector2d(0.1, std::numeric_limits<double>::quiet_NaN());
+    return Eigen::Vector2d(0.25 * std::sin(0.19 * t + 0.3), -0.35 * std::cos(0.13 * t));
+  }
+  Eigen::VectorXd Tau(std::int64_t k) const {
+    const double t = static_cast<double>(k);
+    Eigen::VectorXd tau = Eigen::Vector2d(1.2 * std::sin(0.29 * t), 0.7 * std::cos(0.37 * t) + 0.2);
+    if (k == perturbed_tau_tick) tau += Eigen::Vector2d(0.5, -0.4);
+    return tau;
+  }
+};
+
+/// Outputs the script's signals at the Context's tick (reading no input).
+class ScriptSource final : public Block {
+ public:
+  explicit ScriptSource(Script script) : script_(std::move(script)) {
+    Declare("q", &Script::Q);
+    Declare("qdot", &Script::Qdot);
+    Declare("qdd_desired", &Script::QddDesired);
+    Declare("qdd_actual", &Script::QddActual);
+    Declare("tau", &Script::Tau);
+  }
+
+ private:
+  void Declare(const std::string& name, Eigen::VectorXd (Script::*signal)(std::int64_t) const) {
+    DeclareOutputPort(
+        name, kJoints, [this, signal](const BlockContext& c, VectorView out) { out = (script_.*signal)(c.tick()); },
+        DependsOn::Nothing());
+  }
+  Script script_;
+};
+
+GaussianProcessErrorModel::Params SmallWindow() {
+  GaussianProcessErrorModel::Params params;
+  params.window_size = 8;
+  params.min_points = 5;
+  params.prediction_smoothing = 0.3;
+  params.hyperparameters.gradient_steps = 0;
+  params.initial = GpHyperparameters{0.3, 1.5, 0.8};
+  return params;
+}
+
+/// What the block showed at each tick (the monitor runs after the outputs, before the updates).
+struct Record {
+  std::vector<Eigen::VectorXd> psi;
+  std::vector<int> window_count;                   // after the updates of ticks < k
+  std::vector<std::vector<GpHyperparameters>> theta;  // per joint, after the updates of ticks < k
+  int final_window_count = 0;
+  std::int64_t rejected_samples = 0, accepted_updates = 0, rejected_updates = 0, jitter = 0;
+  std::vector<GpHyperparameters> final_theta;
+};
+
+Record RunGp(const Script& script, const GaussianProcessErrorModel::Params& params, int ticks) {
+  auto model = std::make_shared<DiagonalInertiaModel>(kInertia);
+  DiagramBuilder builder;
+  auto& source = builder.Add<ScriptSource>("script", script);
+  auto& gp = builder.Add<GaussianProcessErrorModel>("gp", model, params, kDt);
+  for (const char* port : {"q", "qdot", "qdd_desired", "qdd_actual", "tau"}) {
+    builder.Connect(source.output(port), gp.input(port));
+  }
+  const Diagram diagram = builder.Build();
+  Simulator simulator(diagram);
+  Record record;
+  simulator.AddMonitor([&](const Context& c) {
+    record.psi.push_back(c.output(gp.output("psi")));
+    record.window_count.push_back(gp.WindowCount(c));
+    record.theta.push_back({gp.Hyperparameters(c, 0), gp.Hyperparameters(c, 1)});
+  });
+  simulator.Initialize();
+  for (int k = 0; k < ticks; ++k) simulator.Step();
+  const Context& c = simulator.context();
+  record.final_window_count = gp.WindowCount(c);
+  record.rejected_samples = gp.RejectedSamples(c);
+  record.accepted_updates = gp.AcceptedUpdates(c);
+  record.rejected_updates = gp.RejectedUpdates(c);
+  record.jitter = gp.JitterRecoveries(c);
+  record.final_theta = {gp.Hyperparameters(c, 0), gp.Hyperparameters(c, 1)};
+  return record;
+}
+
+/// The documented data of the window: the update at tick j >= 1 forms the point of tick j-1,
+/// x = (q, qdot)[j-1] with qdd_actual[j], y = tau[j-1] - M_hat qdd_actual[j]; non-finite points are
+/// skipped; the N newest are kept.
+struct ReferenceWindow {
+  std::deque<Eigen::VectorXd> inputs;
+  std::deque<Eigen::VectorXd> targets;
+  int capacity;
+  int ingested = 0;
+  int fits = 0;  // ingestions that left >= 2 points (each runs one hyperparameter update per joint)
+  void Update(const Script& s, std::int64_t j) {
+    if (j < 1) return;
+    Eigen::VectorXd x(3 * kJoints);
+    x << s.Q(j - 1), s.Qdot(j - 1), s.QddActual(j);
+    const Eigen::VectorXd y = s.Tau(j - 1) - kInertia.cwiseProduct(s.QddActual(j));
+    if (!x.allFinite() || !y.allFinite()) return;
+    inputs.push_back(x);
+    targets.push_back(y);
+    if (static_cast<int>(inputs.size()) > capacity) {
+      inputs.pop_front();
+      targets.pop_front();
+    }
+    ++ingested;
+    if (inputs.size() >= 2) ++fits;
+  }
+  int count() const { return static_cast<int>(inputs.size()); }
+
+  /// Dense GP posterior mean of joint `joint` at `query`: k_*^T (K + sigma_y^2 I)^-1 y.
+  double PosteriorMean(const Eigen::VectorXd& query, int joint, const GpHyperparameters& theta) const {
+    const int n = count();
+    const auto kernel = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+      return theta.signal_std * theta.signal_std *
+             std::exp(-(a - b).squaredNorm() / (2.0 * theta.length_scale * theta.length_scale));
+    };
+    Eigen::MatrixXd k(n, n);
+    Eigen::VectorXd y(n), k_star(n);
+    for (int i = 0; i < n; ++i) {
+      for (int m = 0; m < n; ++m) k(i, m) = kernel(inputs[i], inputs[m]);
+      k(i, i) += theta.noise_std * theta.noise_std;
+      y[i] = targets[i][joint];
+      k_star[i] = kernel(inputs[i], query);
+    }
+    return k_star.dot(k.llt().solve(y));
+  }
+};
+
+Eigen::VectorXd Query(const Script& s, std::int64_t k) {
+  Eigen::VectorXd query(3 * kJoints);
+  query << s.Q(k), s.Qdot(k), s.QddDesired(k);
+  return query;
+}
+
+void ExpectSameTheta(const GpHyperparameters& a, const GpHyperparameters& b) {
+  EXPECT_EQ(a.noise_std, b.noise_std);
+  EXPECT_EQ(a.signal_std, b.signal_std);
+  EXPECT_EQ(a.length_scale, b.length_scale);
+}
+
+TEST(GaussianProcessErrorModelTest, PredictionIsTheSmoothedDensePosteriorMeanOfTheWindow) {
+  const GaussianProcessErrorModel::Params params = SmallWindow();
+  Script script;
+  constexpr int kTicks = 40;  // the 8-point window fills at tick 9 and then slides
+  const Record record = RunGp(script, params, kTicks);
+
+  ReferenceWindow window{{}, {}, params.window_size};
+  const double kappa = params.prediction_smoothing;
+  Eigen::VectorXd psi = Eigen::VectorXd::Zero(kJoints);
+  int predicting_ticks = 0;
+  double largest_mean = 0.0;
+  for (int k = 0; k < kTicks; ++k) {
+    // Output at tick k: the model holds the points of the updates at ticks < k.
+    ASSERT_EQ(record.window_count[k], window.count()) << "tick " << k;
+    if (window.count() >= params.min_points) {
+      ++predicting_ticks;
+      for (int j = 0; j < kJoints; ++j) {
+        const double mean = window.PosteriorMean(Query(script, k), j, params.initial);
+        largest_mean = std::max(largest_mean, std::abs(mean));
+        psi[j] = (1.0 - kappa) * psi[j] + kappa * mean;
+      }
+    } else {
+      psi *= (1.0 - kappa);
+    }
+    EXPECT_LT((record.psi[k] - psi).cwiseAbs().maxCoeff(), 1e-9) << "tick " << k;
+    window.Update(script, k);
+  }
+  EXPECT_EQ(predicting_ticks, kTicks - 6);  // min_points = 5 points from tick 6 on
+  EXPECT_GT(largest_mean, 0.1);             // the comparison is not between zeros
+  // (c) the window slides: the count saturates at N.
+  EXPECT_EQ(record.final_window_count, params.window_size);
+  EXPECT_EQ(window.ingested, kTicks - 1);
+  // gradient_steps = 0: the hyperparameters stay at `initial`, and no update is counted.
+  for (int j = 0; j < kJoints; ++j) ExpectSameTheta(record.final_theta[j], params.initial);
+  EXPECT_EQ(record.accepted_updates + record.rejected_updates, 0);
+  EXPECT_EQ(record.rejected_samples, 0);
+}
+
+TEST(GaussianProcessErrorModelTest, NonFiniteAccelerationIsRejectedAndNotIngested) {
+  const GaussianProcessErrorModel::Params params = SmallWindow();
+  Script script;
+  script.nan_actual_ticks = {4, 12};  // one while the window fills, one while it slides
+  constexpr int kTicks = 30;
+  const Record record = RunGp(script, params, kTicks);
+  // The updates at ticks 4 and 12 add nothing: the counts shown at ticks 5 and 13 did not grow.
+  EXPECT_EQ(record.window_count[5], record.window_count[4]);
+  EXPECT_EQ(record.window_count[4], 3);
+  EXPECT_EQ(record.window_count[13], record.window_count[12]);
+  EXPECT_EQ(record.rejected_samples, 2);
+
+  ReferenceWindow window{{}, {}, params.window_size};
+  const double kappa = params.prediction_smoothing;
+  Eigen::VectorXd psi = Eigen::VectorXd::Zero(kJoints);
+  for (int k = 0; k < kTicks; ++k) {
+    ASSERT_EQ(record.window_count[k], window.count()) << "tick " << k;
+    for (int j = 0; j < kJoints; ++j) {
+      psi[j] = (1.0 - kappa) * psi[j] +
+               (window.count() >= params.min_points ? kappa * window.PosteriorMean(Query(script, k), j, params.initial)
+                                                    : 0.0);
+    }
+    ASSERT_TRUE(record.psi[k].allFinite()) << "tick " << k;
+    EXPECT_LT((record.psi[k] - psi).cwiseAbs().maxCoeff(), 1e-9) << "tick " << k;
+    window.Update(script, k);
+  }
+  EXPECT_EQ(window.ingested, kTicks - 1 - 2);
+}
+
+TEST(GaussianProcessErrorModelTest, HyperparameterUpdatesStayInBoundsAndAreCounted) {
+  GaussianProcessErrorModel::Params params = SmallWindow();
+  params.hyperparameters.gradient_steps = 2;
+  params.hyperparameters.smoothing = 0.5;
+  params.hyperparameters.lower = GpHyperparameters{0.2, 1.0, 0.6};
+  params.hyperparameters.upper = GpHyperparameters{0.5, 2.0, 1.2};
+  Script script;
+  script.nan_actual_ticks = {15};
+  constexpr int kTicks = 40;
+  const Record record = RunGp(script, params, kTicks);
+
+  const auto& lo = params.hyperparameters.lower;
+  const auto& hi = params.hyperparameters.upper;
+  bool changed = false;
+  ReferenceWindow window{{}, {}, params.window_size};
+  const double kappa = params.prediction_smoothing;
+  for (int k = 0; k < kTicks; ++k) {
+    for (int j = 0; j < kJoints; ++j) {
+      const GpHyperparameters& theta = record.theta[k][j];
+      EXPECT_TRUE(theta.noise_std >= lo.noise_std && theta.noise_std <= hi.noise_std) << theta.noise_std;
+      EXPECT_TRUE(theta.signal_std >= lo.signal_std && theta.signal_std <= hi.signal_std) << theta.signal_std;
+      EXPECT_TRUE(theta.length_scale >= lo.length_scale && theta.length_scale <= hi.length_scale)
+          << theta.length_scale;
+      changed = changed || theta.noise_std != params.initial.noise_std ||
+                theta.signal_std != params.initial.signal_std || theta.length_scale != params.initial.length_scale;
+      // The prediction uses the fit at the hyperparameters currently held.
+      if (k > 0 && window.count() >= params.min_points) {
+        const double expected = (1.0 - kappa) * record.psi[k - 1][j] +
+                                kappa * window.PosteriorMean(Query(script, k), j, theta);
+        EXPECT_NEAR(record.psi[k][j], expected, 1e-9) << "tick " << k << " joint " << j;
+      }
+    }
+    window.Update(script, k);
+  }
+  EXPECT_TRUE(changed) << "no hyperparameter update was ever accepted";
+  EXPECT_GT(record.accepted_updates, 0);
+  // One update per joint for every ingested point that left >= 2 points in the window.
+  EXPECT_EQ(window.fits, kTicks - 1 - 1 - 1);
+  EXPECT_EQ(record.accepted_updates + record.rejected_updates, static_cast<std::int64_t>(kJoints) * window.fits);
+  EXPECT_EQ(record.rejected_samples, 1);
+}
+
+TEST(GaussianProcessErrorModelTest, PsiDoesNotReadTauOfTheSameTick) {
+  const GaussianProcessErrorModel::Params params = SmallWindow();
+  const GaussianProcessErrorModel gp(std::make_shared<DiagonalInertiaModel>(kInertia), params, kDt);
+  ASSERT_EQ(gp.input_name(4), "tau");
+  EXPECT_EQ(gp.output_dependencies(0), (std::vector<int>{0, 1, 2}));
+
+  // Changing tau at tick 20 only changes psi from tick 22 on: that point enters the window at the update
+  // of tick 21, and the output of tick k predicts with the model of the update at tick k-1.
+  Script base, perturbed;
+  perturbed.perturbed_tau_tick = 20;
+  const Record a = RunGp(base, params, 30);
+  const Record b = RunGp(perturbed, params, 30);
+  for (int k = 0; k <= 21; ++k) EXPECT_EQ(a.psi[k], b.psi[k]) << "tick " << k;
+  for (int k = 22; k < 30; ++k) EXPECT_NE(a.psi[k], b.psi[k]) << "tick " << k;
+}
+
+TEST(GaussianProcessErrorModelTest, TorqueLoopThroughPsiIsNoAlgebraicLoop) {
+  auto model = std::make_shared<DiagonalInertiaModel>(kInertia);
+  DiagramBuilder builder;
+  auto& source = builder.Add<ScriptSource>("script", Script{});
+  auto& gp = builder.Add<GaussianProcessErrorModel>("gp", model, SmallWindow(), kDt);
+  auto& torque = builder.Add<Adder>("torque", 2, kJoints);
+  for (const char* port : {"q", "qdot", "qdd_desired", "qdd_actual"}) builder.Connect(source.output(port), gp.input(port));
+  builder.Connect(source.output("tau"), torque.input("u0"));
+  builder.Connect(gp.output("psi"), torque.input("u1"));
+  builder.Connect(torque.output("sum"), gp.input("tau"));
+  const Diagram diagram = builder.Build();
+  Simulator simulator(diagram);
+  simulator.Initialize();
+  for (int k = 0; k < 20; ++k) simulator.Step();
+  EXPECT_EQ(gp.WindowCount(simulator.context()), 8);
+  EXPECT_TRUE(simulator.context().output(torque.output("sum")).allFinite());
+}
+
+/// Passes if constructing the block with `params` throws std::invalid_argument mentioning `parts`.
+::testing::AssertionResult Rejects(const GaussianProcessErrorModel::Params& params,
+                                   std::initializer_list<std::string> parts,
+                                   std::shared_ptr<const InverseDynamicsModel> model =
+                                       std::make_shared<DiagonalInertiaModel>(kInertia)) {
+  try {
+    GaussianProcessErrorModel gp(model, params, kDt);
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    for (const std::string& part : parts) {
+      if (message.find(part) == std::string::npos) {
+        return ::testing::AssertionFailure() << "\"" << message << "\" lacks \"" << part << "\"";
+      }
+    }
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure() << "accepted";
+}
+
+TEST(GaussianProcessErrorModelTest, ConstructorErrorsNameTheParameterAndRange) {
+  auto params = SmallWindow();
+  params.window_size = 1;
+  params.min_points = 1;
+  EXPECT_TRUE(Rejects(params, {"window_size", ">= 2"}));
+  params = SmallWindow();
+  params.min_points = 9;
+  EXPECT_TRUE(Rejects(params, {"min_points", "[2, window_size=8]"}));
+  params.min_points = 1;
+  EXPECT_TRUE(Rejects(params, {"min_points"}));
+  params = SmallWindow();
+  params.prediction_smoothing = 0.0;
+  EXPECT_TRUE(Rejects(params, {"kappa", "(0, 1]"}));
+  params.prediction_smoothing = 1.5;
+  EXPECT_TRUE(Rejects(params, {"kappa", "(0, 1]"}));
+  params = SmallWindow();
+  params.hyperparameters.smoothing = 0.0;
+  EXPECT_TRUE(Rejects(params, {"smoothing", "(0, 1]"}));
+  params = SmallWindow();
+  params.initial.length_scale = 1e4;
+  EXPECT_TRUE(Rejects(params, {"initial", "bounds"}));
+  EXPECT_TRUE(Rejects(SmallWindow(), {"model"}, nullptr));
+}
+
+}  // namespace
+}  // namespace idlearn

@@ -1,0 +1,179 @@
+#include "blocks/offset_adapter.h"
+
+#include <cmath>
+#include <initializer_list>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <gtest/gtest.h>
+
+#include "blocks/block.h"
+#include "blocks/context.h"
+#include "diagrams/diagram.h"
+#include "diagrams/diagram_builder.h"
+#include "diagrams/simulator.h"
+
+namespace idlearn {
+namespace {
+
+constexpr double kDt = 0.01;
+constexpr int kJoints = 2;
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// Outputs "qdd_desired" and "qdd_actual" from per-tick tables (reading no input).
+class ScriptedAccelerations final : public Block {
+ public:
+  ScriptedAccelerations(std::vector<Eigen::VectorXd> desired, std::vector<Eigen::VectorXd> actual)
+      : desired_(std::move(desired)), actual_(std::move(actual)) {
+    DeclareOutputPort(
+        "qdd_desired", kJoints, [this](const BlockContext& c, VectorView out) { out = desired_.at(c.tick()); },
+        DependsOn::Nothing());
+    DeclareOutputPort(
+        "qdd_actual", kJoints, [this](const BlockContext& c, VectorView out) { out = actual_.at(c.tick()); },
+        DependsOn::Nothing());
+  }
+
+ private:
+  std::vector<Eigen::VectorXd> desired_, actual_;
+};
+
+struct Outcome {
+  std::vector<Eigen::VectorXd> w;  // output per tick
+  Eigen::VectorXd final_offset;
+  std::int64_t rejected = 0;
+};
+
+Outcome RunAdapter(const std::vector<Eigen::VectorXd>& desired, const std::vector<Eigen::VectorXd>& actual, double eta,
+            double beta) {
+  DiagramBuilder builder;
+  auto& script = builder.Add<ScriptedAccelerations>("script", desired, actual);
+  auto& adapter = builder.Add<OffsetAdapter>("offset", kJoints, eta, beta, kDt);
+  builder.Connect(script.output("qdd_desired"), adapter.input("qdd_desired"));
+  builder.Connect(script.output("qdd_actual"), adapter.input("qdd_actual"));
+  const Diagram diagram = builder.Build();
+  Simulator simulator(diagram);
+  Outcome outcome;
+  simulator.AddMonitor([&](const Context& c) { outcome.w.push_back(c.output(adapter.output("w"))); });
+  simulator.Initialize();
+  for (std::size_t k = 0; k < desired.size(); ++k) simulator.Step();
+  outcome.final_offset = adapter.Offset(simulator.context());
+  outcome.rejected = adapter.RejectedSamples(simulator.context());
+  return outcome;
+}
+
+std::vector<Eigen::VectorXd> ScriptedActual(int ticks) {
+  std::vector<Eigen::VectorXd> actual;
+  for (int k = 0; k < ticks; ++k) actual.push_back(Eigen::Vector2d(std::sin(0.4 * k) + 0.5, 0.2 * std::cos(1.3 * k)));
+  return actual;
+}
+
+TEST(OffsetAdapterTest, WithoutSmoothingTheOffsetIsEtaTimesTheSumOfErrors) {
+  constexpr int kTicks = 40;
+  constexpr double kEta = 0.3;
+  const Eigen::Vector2d d(1.5, -0.5);
+  const std::vector<Eigen::VectorXd> desired(kTicks, d);
+  const auto actual = ScriptedActual(kTicks);
+  const Outcome outcome = RunAdapter(desired, actual, kEta, 1.0);
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (int k = 0; k < kTicks; ++k) {
+    // qdd_actual of tick k is the acceleration of tick k-1: tick 0 has nothing to learn from.
+    if (k >= 1) sum += d - actual[k];
+    EXPECT_LT((outcome.w[k] - kEta * sum).cwiseAbs().maxCoeff(), 1e-12) << "tick " << k;
+  }
+  EXPECT_LT((outcome.final_offset - kEta * sum).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_EQ(outcome.rejected, 0);
+}
+
+TEST(OffsetAdapterTest, ErrorPairsTheActualAccelerationWithThePreviousDesiredOne) {
+  constexpr int kTicks = 30;
+  constexpr double kEta = 0.7;
+  std::vector<Eigen::VectorXd> desired;
+  for (int k = 0; k < kTicks; ++k) desired.push_back(Eigen::Vector2d(0.1 * k, 1.0 - 0.05 * k * k));
+  const auto actual = ScriptedActual(kTicks);
+  const Outcome outcome = RunAdapter(desired, actual, kEta, 1.0);
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (int k = 0; k < kTicks; ++k) {
+    if (k >= 1) sum += desired[k - 1] - actual[k];
+    EXPECT_LT((outcome.w[k] - kEta * sum).cwiseAbs().maxCoeff(), 1e-11) << "tick " << k;
+  }
+}
+
+TEST(OffsetAdapterTest, SmoothingFollowsTheExponentialRecursion) {
+  constexpr int kTicks = 50;
+  constexpr double kEta = 0.4, kBeta = 0.25;
+  const Eigen::Vector2d d(-0.8, 2.0);
+  const std::vector<Eigen::VectorXd> desired(kTicks, d);
+  const auto actual = ScriptedActual(kTicks);
+  const Outcome outcome = RunAdapter(desired, actual, kEta, kBeta);
+  Eigen::Vector2d raw = Eigen::Vector2d::Zero(), w = Eigen::Vector2d::Zero();
+  double max_difference_to_raw = 0.0;
+  for (int k = 0; k < kTicks; ++k) {
+    if (k >= 1) {
+      raw += kEta * (d - actual[k]);
+      w = (1.0 - kBeta) * w + kBeta * raw;
+    }
+    EXPECT_LT((outcome.w[k] - w).cwiseAbs().maxCoeff(), 1e-12) << "tick " << k;
+    max_difference_to_raw = std::max(max_difference_to_raw, (outcome.w[k] - raw).cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(max_difference_to_raw, 0.1);  // the smoothing is visible
+}
+
+TEST(OffsetAdapterTest, NonFiniteMeasurementIsRejectedAndLearningContinues) {
+  constexpr int kTicks = 20;
+  constexpr double kEta = 0.5;
+  const Eigen::Vector2d d(1.0, 1.0);
+  std::vector<Eigen::VectorXd> desired(kTicks, d);
+  auto actual = ScriptedActual(kTicks);
+  actual[5][1] = kNaN;                                   // one component
+  actual[9] = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  desired[12][0] = kNaN;                                 // pairs with actual[13]
+  const Outcome outcome = RunAdapter(desired, actual, kEta, 1.0);
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (int k = 0; k < kTicks; ++k) {
+    if (k >= 1 && k != 5 && k != 9 && k != 13) sum += desired[k - 1] - actual[k];
+    ASSERT_TRUE(outcome.w[k].allFinite()) << "tick " << k;
+    EXPECT_LT((outcome.w[k] - kEta * sum).cwiseAbs().maxCoeff(), 1e-12) << "tick " << k;
+  }
+  EXPECT_EQ(outcome.w[5], outcome.w[4]);  // state unchanged by the rejected tick
+  EXPECT_EQ(outcome.rejected, 3);
+  EXPECT_LT((outcome.final_offset - kEta * sum).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(OffsetAdapterTest, OutputReadsOnlyTheActualAcceleration) {
+  const OffsetAdapter adapter(kJoints, 0.5, 1.0, kDt);
+  ASSERT_EQ(adapter.input_name(1), "qdd_actual");
+  EXPECT_EQ(adapter.output_dependencies(0), std::vector<int>{1});
+}
+
+/// Passes if constructing with these parameters throws std::invalid_argument whose message has `parts`.
+::testing::AssertionResult RejectsWith(double eta, double beta, std::initializer_list<std::string> parts) {
+  try {
+    OffsetAdapter adapter(kJoints, eta, beta, kDt);
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    for (const std::string& part : parts) {
+      if (message.find(part) == std::string::npos) {
+        return ::testing::AssertionFailure() << "\"" << message << "\" lacks \"" << part << "\"";
+      }
+    }
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure() << "eta " << eta << ", beta " << beta << " accepted";
+}
+
+TEST(OffsetAdapterTest, ConstructorErrorsNameTheParameterAndRange) {
+  EXPECT_TRUE(RejectsWith(-0.1, 1.0, {"learning_rate", ">= 0"}));
+  EXPECT_TRUE(RejectsWith(kNaN, 1.0, {"learning_rate", ">= 0"}));
+  EXPECT_TRUE(RejectsWith(std::numeric_limits<double>::infinity(), 1.0, {"learning_rate", "finite"}));
+  EXPECT_TRUE(RejectsWith(0.5, 0.0, {"smoothing", "(0, 1]"}));
+  EXPECT_TRUE(RejectsWith(0.5, 1.5, {"smoothing", "(0, 1]"}));
+  EXPECT_TRUE(RejectsWith(0.5, kNaN, {"smoothing", "(0, 1]"}));
+  EXPECT_THROW(OffsetAdapter(0, 0.5, 1.0, kDt), std::invalid_argument);
+  EXPECT_NO_THROW(OffsetAdapter(kJoints, 0.0, 1.0, kDt));  // eta = 0 is allowed (no learning)
+}
+
+}  // namespace
+}  // namespace idlearn
