@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "blocks/block.h"
+#include "blocks/constant_source.h"
 #include "blocks/context.h"
 #include "diagrams/diagram.h"
 #include "diagrams/diagram_builder.h"
@@ -15,26 +16,13 @@
 namespace idlearn {
 namespace {
 
-/// Outputs "value" = a constant (reading no input).
-class Constant final : public Block {
- public:
-  explicit Constant(Eigen::VectorXd value) : value_(std::move(value)) {
-    DeclareOutputPort(
-        "value", static_cast<int>(value_.size()), [this](const BlockContext&, VectorView out) { out = value_; },
-        DependsOn::Nothing());
-  }
-
- private:
-  Eigen::VectorXd value_;
-};
-
 /// The adder's output for the given terms, evaluated in a diagram.
 Eigen::VectorXd Sum(const std::vector<Eigen::VectorXd>& terms) {
   const int size = static_cast<int>(terms.front().size());
   DiagramBuilder builder;
   auto& adder = builder.Add<Adder>("adder", static_cast<int>(terms.size()), size);
   for (std::size_t i = 0; i < terms.size(); ++i) {
-    auto& source = builder.Add<Constant>("term" + std::to_string(i), terms[i]);
+    auto& source = builder.Add<ConstantSource>("term" + std::to_string(i), terms[i]);
     builder.Connect(source.output("value"), adder.input("u" + std::to_string(i)));
   }
   const Diagram diagram = builder.Build();

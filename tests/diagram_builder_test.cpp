@@ -12,6 +12,7 @@
 
 #include "blocks/adder.h"
 #include "blocks/block.h"
+#include "blocks/constant_source.h"
 #include "blocks/context.h"
 #include "diagrams/diagram.h"
 
@@ -48,19 +49,6 @@ std::size_t CountOccurrences(const std::string& text, const std::string& part) {
   for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + part.size())) ++count;
   return count;
 }
-
-/// Test source: a constant output "out", no inputs.
-class Constant final : public Block {
- public:
-  explicit Constant(Eigen::VectorXd value) : value_(std::move(value)) {
-    DeclareOutputPort(
-        "out", static_cast<int>(value_.size()), [this](const BlockContext&, VectorView out) { out = value_; },
-        DependsOn::Nothing());
-  }
-
- private:
-  Eigen::VectorXd value_;
-};
 
 /// Which inputs the output of a Relay reads.
 enum class Feedthrough { kAll, kNothing, kOtherOnly };
@@ -120,31 +108,31 @@ class Periodic final : public Block {
 
 TEST(DiagramBuilderTest, OutputOfABlockOfAnotherBuilderIsRejectedNamingBothPorts) {
   DiagramBuilder other;
-  auto& foreign = other.Add<Constant>("foreign_source", Eigen::VectorXd::Zero(2));
+  auto& foreign = other.Add<ConstantSource>("foreign_source", Eigen::VectorXd::Zero(2));
   DiagramBuilder builder;
   auto& sink = builder.Add<Sink>("sink", 2);
-  builder.Connect(foreign.output("out"), sink.input("in"));
+  builder.Connect(foreign.output("value"), sink.input("in"));
   const std::string message = MessageOf<std::invalid_argument>([&] { builder.Build(); });
-  EXPECT_TRUE(ContainsAll(message, {"foreign_source", "out", "sink", "in", "not added"}));
+  EXPECT_TRUE(ContainsAll(message, {"foreign_source", "value", "sink", "in", "not added"}));
 }
 
 TEST(DiagramBuilderTest, InputOfABlockOfAnotherBuilderIsRejectedNamingBothPorts) {
   DiagramBuilder other;
   auto& foreign = other.Add<Sink>("foreign_sink", 2);
   DiagramBuilder builder;
-  auto& source = builder.Add<Constant>("source", Eigen::VectorXd::Zero(2));
-  builder.Connect(source.output("out"), foreign.input("in"));
+  auto& source = builder.Add<ConstantSource>("source", Eigen::VectorXd::Zero(2));
+  builder.Connect(source.output("value"), foreign.input("in"));
   const std::string message = MessageOf<std::invalid_argument>([&] { builder.Build(); });
-  EXPECT_TRUE(ContainsAll(message, {"foreign_sink", "in", "source", "out", "not added"}));
+  EXPECT_TRUE(ContainsAll(message, {"foreign_sink", "in", "source", "value", "not added"}));
 }
 
 TEST(DiagramBuilderTest, PortOfABlockNeverAddedIsRejected) {
-  const auto lone = std::make_unique<Constant>(Eigen::VectorXd::Zero(2));
+  const auto lone = std::make_unique<ConstantSource>(Eigen::VectorXd::Zero(2));
   DiagramBuilder builder;
   auto& sink = builder.Add<Sink>("sink", 2);
-  builder.Connect(lone->output("out"), sink.input("in"));
+  builder.Connect(lone->output("value"), sink.input("in"));
   const std::string message = MessageOf<std::invalid_argument>([&] { builder.Build(); });
-  EXPECT_TRUE(ContainsAll(message, {"out", "sink", "in", "not added"}));
+  EXPECT_TRUE(ContainsAll(message, {"value", "sink", "in", "not added"}));
 }
 
 TEST(DiagramBuilderTest, NullPortIsRejected) {
@@ -157,29 +145,29 @@ TEST(DiagramBuilderTest, NullPortIsRejected) {
 
 TEST(DiagramBuilderTest, SizeMismatchNamesBothPortsAndSizes) {
   DiagramBuilder builder;
-  auto& source = builder.Add<Constant>("source", Eigen::VectorXd::Zero(3));
+  auto& source = builder.Add<ConstantSource>("source", Eigen::VectorXd::Zero(3));
   auto& sink = builder.Add<Sink>("sink", 7);
-  builder.Connect(source.output("out"), sink.input("in"));
+  builder.Connect(source.output("value"), sink.input("in"));
   const std::string message = MessageOf<std::invalid_argument>([&] { builder.Build(); });
-  EXPECT_TRUE(ContainsAll(message, {"source.out", "sink.in", "3", "7"}));
+  EXPECT_TRUE(ContainsAll(message, {"source.value", "sink.in", "3", "7"}));
 }
 
 TEST(DiagramBuilderTest, InputConnectedTwiceNamesTheInputAndBothSources) {
   DiagramBuilder builder;
-  auto& first = builder.Add<Constant>("first", Eigen::VectorXd::Zero(2));
-  auto& second = builder.Add<Constant>("second", Eigen::VectorXd::Zero(2));
+  auto& first = builder.Add<ConstantSource>("first", Eigen::VectorXd::Zero(2));
+  auto& second = builder.Add<ConstantSource>("second", Eigen::VectorXd::Zero(2));
   auto& sink = builder.Add<Sink>("sink", 2);
-  builder.Connect(first.output("out"), sink.input("in"));
-  builder.Connect(second.output("out"), sink.input("in"));
+  builder.Connect(first.output("value"), sink.input("in"));
+  builder.Connect(second.output("value"), sink.input("in"));
   const std::string message = MessageOf<std::invalid_argument>([&] { builder.Build(); });
-  EXPECT_TRUE(ContainsAll(message, {"sink.in", "first.out", "second.out", "twice"}));
+  EXPECT_TRUE(ContainsAll(message, {"sink.in", "first.value", "second.value", "twice"}));
 }
 
 TEST(DiagramBuilderTest, UnconnectedInputIsNamed) {
   DiagramBuilder builder;
-  auto& source = builder.Add<Constant>("source", Eigen::VectorXd::Zero(2));
+  auto& source = builder.Add<ConstantSource>("source", Eigen::VectorXd::Zero(2));
   auto& relay = builder.Add<Relay>("relay", 2, Feedthrough::kAll, true);
-  builder.Connect(source.output("out"), relay.input("in"));  // "other" stays open
+  builder.Connect(source.output("value"), relay.input("in"));  // "other" stays open
   const std::string message = MessageOf<std::invalid_argument>([&] { builder.Build(); });
   EXPECT_TRUE(ContainsAll(message, {"relay.other", "not connected"}));
   EXPECT_EQ(message.find("relay.in'"), std::string::npos) << message;
@@ -187,9 +175,9 @@ TEST(DiagramBuilderTest, UnconnectedInputIsNamed) {
 
 TEST(DiagramBuilderTest, DuplicateBlockNameIsNamed) {
   DiagramBuilder builder;
-  builder.Add<Constant>("twin", Eigen::VectorXd::Zero(1));
+  builder.Add<ConstantSource>("twin", Eigen::VectorXd::Zero(1));
   builder.Add<Sink>("other", 1);
-  builder.Add<Constant>("twin", Eigen::VectorXd::Zero(1));
+  builder.Add<ConstantSource>("twin", Eigen::VectorXd::Zero(1));
   const std::string message = MessageOf<std::invalid_argument>([&] { builder.Build(); });
   EXPECT_TRUE(ContainsAll(message, {"duplicate", "'twin'", "#0", "#2"}));
 }
@@ -231,11 +219,11 @@ TEST(DiagramBuilderTest, SelfLoopIsAnAlgebraicLoop) {
 
 TEST(DiagramBuilderTest, ThreeBlockAlgebraicLoopListsOnlyTheCycle) {
   DiagramBuilder builder;
-  auto& source = builder.Add<Constant>("source", Eigen::VectorXd::Zero(2));
+  auto& source = builder.Add<ConstantSource>("source", Eigen::VectorXd::Zero(2));
   auto& sum = builder.Add<Adder>("sum", 2, 2);
   auto& b = builder.Add<Relay>("beta", 2, Feedthrough::kAll, false);
   auto& c = builder.Add<Relay>("gamma", 2, Feedthrough::kAll, false);
-  builder.Connect(source.output("out"), sum.input("u0"));
+  builder.Connect(source.output("value"), sum.input("u0"));
   builder.Connect(c.output("out"), sum.input("u1"));
   builder.Connect(sum.output("sum"), b.input("in"));
   builder.Connect(b.output("out"), c.input("in"));
@@ -258,10 +246,10 @@ TEST(DiagramBuilderTest, LoopThroughAnOutputThatReadsNoInputBuilds) {
 
 TEST(DiagramBuilderTest, LoopThroughAnInputTheOutputDoesNotReadBuilds) {
   DiagramBuilder builder;
-  auto& source = builder.Add<Constant>("source", Eigen::VectorXd::Constant(2, 4.0));
+  auto& source = builder.Add<ConstantSource>("source", Eigen::VectorXd::Constant(2, 4.0));
   auto& a = builder.Add<Relay>("selective", 2, Feedthrough::kOtherOnly, true);
   auto& b = builder.Add<Relay>("feedthrough", 2, Feedthrough::kAll, false);
-  builder.Connect(source.output("out"), a.input("other"));
+  builder.Connect(source.output("value"), a.input("other"));
   builder.Connect(a.output("out"), b.input("in"));
   builder.Connect(b.output("out"), a.input("in"));  // "selective.out" does not read "in"
   const Diagram diagram = builder.Build();
@@ -272,10 +260,10 @@ TEST(DiagramBuilderTest, LoopThroughAnInputTheOutputDoesNotReadBuilds) {
 
 TEST(DiagramBuilderTest, LoopThroughTheInputTheOutputDoesReadIsRejected) {
   DiagramBuilder builder;
-  auto& source = builder.Add<Constant>("source", Eigen::VectorXd::Zero(2));
+  auto& source = builder.Add<ConstantSource>("source", Eigen::VectorXd::Zero(2));
   auto& a = builder.Add<Relay>("selective", 2, Feedthrough::kOtherOnly, true);
   auto& b = builder.Add<Relay>("feedthrough", 2, Feedthrough::kAll, false);
-  builder.Connect(source.output("out"), a.input("in"));
+  builder.Connect(source.output("value"), a.input("in"));
   builder.Connect(a.output("out"), b.input("in"));
   builder.Connect(b.output("out"), a.input("other"));
   const std::string message = MessageOf<std::logic_error>([&] { builder.Build(); });
@@ -290,8 +278,8 @@ TEST(DiagramBuilderTest, EvaluationOrderFollowsDependenciesNotInsertionOrder) {
   auto& third = builder.Add<Relay>("third", 1, Feedthrough::kAll, false, &log);
   auto& second = builder.Add<Relay>("second", 1, Feedthrough::kAll, false, &log);
   auto& first = builder.Add<Relay>("first", 1, Feedthrough::kAll, false, &log);
-  auto& source = builder.Add<Constant>("source", Eigen::VectorXd::Constant(1, 10.0));
-  builder.Connect(source.output("out"), first.input("in"));
+  auto& source = builder.Add<ConstantSource>("source", Eigen::VectorXd::Constant(1, 10.0));
+  builder.Connect(source.output("value"), first.input("in"));
   builder.Connect(first.output("out"), second.input("in"));
   builder.Connect(second.output("out"), third.input("in"));
   builder.Connect(third.output("out"), sum.input("u0"));
@@ -321,7 +309,7 @@ TEST(DiagramBuilderTest, IntegerMultiplePeriodsAreAccepted) {
   builder.Add<Periodic>("slow", 0.3);
   builder.Add<Periodic>("fast", 0.1);  // 0.3 / 0.1 = 2.9999999999999996 in floating point
   builder.Add<Periodic>("medium", 0.2);
-  builder.Add<Constant>("no_update", Eigen::VectorXd::Zero(1));
+  builder.Add<ConstantSource>("no_update", Eigen::VectorXd::Zero(1));
   const Diagram diagram = builder.Build();
   EXPECT_EQ(diagram.tick_period_sec(), 0.1);
   EXPECT_EQ(diagram.update_period_ticks(0), 3);
@@ -332,15 +320,15 @@ TEST(DiagramBuilderTest, IntegerMultiplePeriodsAreAccepted) {
 
 TEST(DiagramBuilderTest, ToDotHasEveryBlockAndOneEdgePerConnection) {
   DiagramBuilder builder;
-  auto& source = builder.Add<Constant>("source_block", Eigen::VectorXd::Zero(2));
+  auto& source = builder.Add<ConstantSource>("source_block", Eigen::VectorXd::Zero(2));
   auto& relay = builder.Add<Relay>("relay_block", 2, Feedthrough::kAll, true);
   auto& sum = builder.Add<Adder>("adder_block", 2, 2);
   auto& sink = builder.Add<Sink>("sink_block", 2);
   builder.Add<Periodic>("lonely_block", 0.01);
-  builder.Connect(source.output("out"), relay.input("in"));
-  builder.Connect(source.output("out"), relay.input("other"));
+  builder.Connect(source.output("value"), relay.input("in"));
+  builder.Connect(source.output("value"), relay.input("other"));
   builder.Connect(relay.output("out"), sum.input("u0"));
-  builder.Connect(source.output("out"), sum.input("u1"));
+  builder.Connect(source.output("value"), sum.input("u1"));
   builder.Connect(sum.output("sum"), sink.input("in"));
   const Diagram diagram = builder.Build();
   const std::string dot = diagram.ToDot();
@@ -372,7 +360,7 @@ TEST(DiagramBuilderTest, UnknownPortNameListsTheBlocksPorts) {
 
 TEST(DiagramBuilderTest, GetBlockListsTheDiagramsBlocks) {
   DiagramBuilder builder;
-  builder.Add<Constant>("first", Eigen::VectorXd::Zero(1));
+  builder.Add<ConstantSource>("first", Eigen::VectorXd::Zero(1));
   builder.Add<Periodic>("second", 0.01);
   const Diagram diagram = builder.Build();
   EXPECT_EQ(diagram.GetBlock("second").name(), "second");

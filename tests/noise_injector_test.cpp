@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "blocks/block.h"
+#include "blocks/constant_source.h"
 #include "blocks/context.h"
 #include "diagrams/diagram.h"
 #include "diagrams/diagram_builder.h"
@@ -20,19 +21,6 @@ namespace {
 
 constexpr int kSamples = 20000;
 constexpr double kDt = 0.001;
-
-/// Outputs "u" = `value` (reading no input).
-class Constant final : public Block {
- public:
-  explicit Constant(Eigen::VectorXd value) : value_(std::move(value)) {
-    DeclareOutputPort(
-        "u", static_cast<int>(value_.size()), [this](const BlockContext&, VectorView out) { out = value_; },
-        DependsOn::Nothing());
-  }
-
- private:
-  Eigen::VectorXd value_;
-};
 
 /// constant u -> noise injector, evaluated tick by tick in a Context.
 class NoiseRig {
@@ -57,9 +45,9 @@ class NoiseRig {
  private:
   Diagram Build(const Eigen::VectorXd& u, const NoiseInjector::Params& params) {
     DiagramBuilder builder;
-    auto& source = builder.Add<Constant>("source", u);
+    auto& source = builder.Add<ConstantSource>("source", u);
     auto& noise = builder.Add<NoiseInjector>("noise", params);
-    builder.Connect(source.output("u"), noise.input("signal"));
+    builder.Connect(source.output("value"), noise.input("signal"));
     output_ = noise.output("corrupted");
     u_size_ = static_cast<int>(u.size());
     return builder.Build();

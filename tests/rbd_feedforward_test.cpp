@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "blocks/block.h"
+#include "blocks/constant_source.h"
 #include "blocks/context.h"
 #include "blocks/diagonal_inertia_model.h"
 #include "diagrams/diagram.h"
@@ -18,19 +19,6 @@
 
 namespace idlearn {
 namespace {
-
-/// Outputs "value" = a constant (reading no input).
-class Constant final : public Block {
- public:
-  explicit Constant(Eigen::VectorXd value) : value_(std::move(value)) {
-    DeclareOutputPort(
-        "value", static_cast<int>(value_.size()), [this](const BlockContext&, VectorView out) { out = value_; },
-        DependsOn::Nothing());
-  }
-
- private:
-  Eigen::VectorXd value_;
-};
 
 /// Scratch of TwoLinkModel: remembers that it was handed to the model.
 struct TwoLinkWorkspace final : BlockWorkspace {
@@ -69,9 +57,9 @@ struct Rig {
 Rig Build(std::shared_ptr<const InverseDynamicsModel> model, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
           const Eigen::VectorXd& qdd) {
   DiagramBuilder builder;
-  auto& q_source = builder.Add<Constant>("q", q);
-  auto& qdot_source = builder.Add<Constant>("qdot", qdot);
-  auto& qdd_source = builder.Add<Constant>("qdd", qdd);
+  auto& q_source = builder.Add<ConstantSource>("q", q);
+  auto& qdot_source = builder.Add<ConstantSource>("qdot", qdot);
+  auto& qdd_source = builder.Add<ConstantSource>("qdd", qdd);
   auto& feedforward = builder.Add<RbdFeedforward>("rbd", std::move(model));
   builder.Connect(q_source.output("value"), feedforward.input("q"));
   builder.Connect(qdot_source.output("value"), feedforward.input("qdot"));

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "blocks/block.h"
+#include "blocks/constant_source.h"
 #include "blocks/context.h"
 #include "diagrams/diagram.h"
 #include "diagrams/diagram_builder.h"
@@ -97,15 +98,6 @@ class ContinuousPlant final : public Block {
 
  private:
   InputPort u_;
-};
-
-/// A constant output "u" (no state, no update).
-class ConstantInput final : public Block {
- public:
-  explicit ConstantInput(double value) {
-    DeclareOutputPort(
-        "u", 1, [value](const BlockContext&, VectorView out) { out[0] = value; }, DependsOn::Nothing());
-  }
 };
 
 TEST(SimulatorTest, IntegerTickSchedulingOverAMillionTicks) {
@@ -221,9 +213,9 @@ TEST(SimulatorTest, ContinuousStateSeesTheInputsHeldOverEachTick) {
 
 TEST(SimulatorTest, ThrowsWithoutATickPeriod) {
   DiagramBuilder builder;
-  auto& input = builder.Add<ConstantInput>("input", 2.0);
+  auto& input = builder.Add<ConstantSource>("input", Eigen::VectorXd::Constant(1, 2.0));
   auto& plant = builder.Add<ContinuousPlant>("plant");
-  builder.Connect(input.output("u"), plant.input("u"));
+  builder.Connect(input.output("value"), plant.input("u"));
   const Diagram diagram = builder.Build();
   ASSERT_EQ(diagram.tick_period_sec(), 0.0);
   try {

@@ -10,25 +10,13 @@
 #include <gtest/gtest.h>
 
 #include "blocks/block.h"
+#include "blocks/constant_source.h"
 #include "blocks/context.h"
 #include "diagrams/diagram.h"
 #include "diagrams/diagram_builder.h"
 
 namespace idlearn {
 namespace {
-
-/// Outputs "value" = a constant (reading no input).
-class Constant final : public Block {
- public:
-  explicit Constant(Eigen::VectorXd value) : value_(std::move(value)) {
-    DeclareOutputPort(
-        "value", static_cast<int>(value_.size()), [this](const BlockContext&, VectorView out) { out = value_; },
-        DependsOn::Nothing());
-  }
-
- private:
-  Eigen::VectorXd value_;
-};
 
 struct Signals {
   Eigen::VectorXd q_ref, qdot_ref, qdd_ref, q, qdot;
@@ -40,7 +28,7 @@ Eigen::VectorXd DesiredAcceleration(double kp, double kd, const Signals& s) {
   const std::vector<std::pair<const char*, const Eigen::VectorXd*>> inputs = {
       {"q_ref", &s.q_ref}, {"qdot_ref", &s.qdot_ref}, {"qdd_ref", &s.qdd_ref}, {"q", &s.q}, {"qdot", &s.qdot}};
   for (const auto& [name, value] : inputs) {
-    auto& source = builder.Add<Constant>(std::string("source_") + name, *value);
+    auto& source = builder.Add<ConstantSource>(std::string("source_") + name, *value);
     builder.Connect(source.output("value"), policy.input(name));
   }
   const Diagram diagram = builder.Build();
