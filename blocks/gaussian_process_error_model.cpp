@@ -103,11 +103,9 @@ void GaussianProcessErrorModel::Predict(const BlockContext& context, double* psi
   const auto theta = context.discrete_state(theta_);
   const Eigen::Map<const Eigen::MatrixXd> alpha(context.discrete_state(alpha_).data(), n, j);
   for (int k = 0; k < j; ++k) {
-    const double signal_variance = theta[3 * k + 1] * theta[3 * k + 1];
-    const double inverse_two_length_sq = 0.5 / (theta[3 * k + 2] * theta[3 * k + 2]);
-    double mean = 0.0;
-    for (int i = 0; i < count; ++i) mean += alpha(i, k) * std::exp(-distances[i] * inverse_two_length_sq);
-    psi[k] = (1.0 - kappa) * previous_psi[k] + kappa * signal_variance * mean;
+    const GpHyperparameters hyperparameters{theta[3 * k], theta[3 * k + 1], theta[3 * k + 2]};
+    const double mean = SquaredExponentialGp::PredictMean(distances, alpha.col(k).head(count), hyperparameters);
+    psi[k] = (1.0 - kappa) * previous_psi[k] + kappa * mean;
   }
 }
 

@@ -138,7 +138,7 @@ std::string TableMarkdown(const ScenarioFile& file, const std::vector<RunResult>
       const double wc = cell[kConst].value();
       const double wg = cell[kGp].value();
       out += fmt::format(" {} / {} ({}) |", Number(wc, 3), Number(wg, 3),
-                         std::isfinite(wc) && std::isfinite(wg) ? fmt::format("{:.0f}%", 100.0 * (1.0 - wg / wc)) : "-");
+                         std::isfinite(wc) && std::isfinite(wg) ? fmt::format("{:.1f}%", 100.0 * (1.0 - wg / wc)) : "-");
     }
     out += "\n";
   }

@@ -12,6 +12,12 @@ constexpr double kLogTwoPi = 1.8378770664093454835606594728112;  // log(2 pi)
 constexpr double kInitialRelativeJitter = 1e-10;                   // times trace(K) / n
 constexpr double kJitterGrowth = 10.0;
 constexpr int kJitterAttempts = 7;  // 1e-10 ... 1e-4 times trace(K) / n
+/// Below this exponent exp() is < 1e-304 relative to sigma_f^2: counted as exactly 0, which keeps
+/// subnormal numbers (and their 10-100x slower arithmetic) out of K and its Cholesky factor.
+constexpr double kNegligibleExponent = -700.0;
+
+/// exp(exponent) for exponent <= 0, flushed to 0 where it is negligible.
+inline double KernelExp(double exponent) { return exponent < kNegligibleExponent ? 0.0 : std::exp(exponent); }
 
 bool IsPositiveFinite(double value) { return std::isfinite(value) && value > 0.0; }
 
@@ -95,7 +101,7 @@ void SquaredExponentialGp::FormKernel(const Eigen::Ref<const Eigen::MatrixXd>& s
     double* kernel = slot.factor.col(j).data();
     double* derivative = slot.length_scale_derivative.col(j).data();
     for (Eigen::Index i = j; i < n; ++i) {  // scalar std::exp beats Eigen's SSE2 packet exp here
-      const double value = signal_variance * std::exp(scale * distances[i]);
+      const double value = signal_variance * KernelExp(scale * distances[i]);
       kernel[i] = value;
       derivative[i] = value * distances[i] * inverse_length_squared;
     }
@@ -228,10 +234,15 @@ double SquaredExponentialGp::Predict(const Eigen::Ref<const Eigen::VectorXd>& sq
     throw std::invalid_argument("SquaredExponentialGp::Predict: expected " + std::to_string(n) +
                                 " squared distances, got " + std::to_string(squared_distances_to_query.size()));
   }
-  const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
-  const double scale = -0.5 / (slot.theta.length_scale * slot.theta.length_scale);
+  return PredictMean(squared_distances_to_query, slot.alpha.head(n), slot.theta);
+}
+
+double SquaredExponentialGp::PredictMean(const Eigen::Ref<const Eigen::VectorXd>& squared_distances_to_query,
+                                         const Eigen::Ref<const Eigen::VectorXd>& alpha, const GpHyperparameters& theta) {
+  const double signal_variance = theta.signal_std * theta.signal_std;
+  const double scale = -0.5 / (theta.length_scale * theta.length_scale);
   double sum = 0.0;
-  for (Eigen::Index i = 0; i < n; ++i) sum += std::exp(scale * squared_distances_to_query(i)) * slot.alpha(i);
+  for (Eigen::Index i = 0; i < alpha.size(); ++i) sum += KernelExp(scale * squared_distances_to_query(i)) * alpha(i);
   return signal_variance * sum;
 }
 

@@ -61,6 +61,11 @@ class SquaredExponentialGp {
   /// inputs, in the same order as in Fit. Returns the prior mean 0 if size() == 0 (any argument size).
   /// Throws std::invalid_argument on a size mismatch otherwise.
   double Predict(const Eigen::Ref<const Eigen::VectorXd>& squared_distances_to_query) const;
+  /// Posterior mean sigma_f^2 sum_i exp(-d_i / (2 lambda^2)) alpha_i from a stored alpha = K^-1 y (of the
+  /// same n points and hyperparameters `theta`), for callers that keep alpha elsewhere (e.g. in a
+  /// Context's state). `squared_distances_to_query` must have at least alpha.size() entries.
+  static double PredictMean(const Eigen::Ref<const Eigen::VectorXd>& squared_distances_to_query,
+                            const Eigen::Ref<const Eigen::VectorXd>& alpha, const GpHyperparameters& theta);
   /// Posterior variance of the latent f at the query point, sigma_f^2 - k_*^T K^-1 k_*, clamped at 0;
   /// add noise_std^2 for the variance of a new observation. Returns sigma_f^2 if size() == 0.
   /// Uses internal scratch (hence non-const). Throws std::invalid_argument on a size mismatch.

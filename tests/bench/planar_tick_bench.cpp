@@ -1,8 +1,13 @@
 // One control tick (Simulator::Step: outputs, updates, plant integration) of the planar study's diagram,
 // for each controller variant, after the GP window has filled. Report with
-// --benchmark_repetitions=N --benchmark_report_aggregates_only=true for medians and spread.
+// --benchmark_repetitions=N --benchmark_report_aggregates_only=true for medians and spread; the p50/p99/max
+// counters are per-tick wall-time percentiles within one repetition.
 
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
 
 #include "diagrams/planar_scenario.h"
 #include "diagrams/simulator.h"
@@ -22,8 +27,14 @@ void BM_PlanarTick(benchmark::State& state) {
   simulator.Initialize();
   for (int k = 0; k < 60; ++k) simulator.Step();  // fill the GP window
   int ticks = 60;
+  std::vector<double> tick_us;
+  tick_us.reserve(1 << 20);
   for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
     simulator.Step();
+    if (tick_us.size() < tick_us.capacity()) {
+      tick_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+    }
     if (++ticks == 500) {  // stay within the 5 s trajectory the scenario is tuned for
       state.PauseTiming();
       scenario.SetInitialConditions(simulator.context());
@@ -32,6 +43,13 @@ void BM_PlanarTick(benchmark::State& state) {
       ticks = 60;
       state.ResumeTiming();
     }
+  }
+  // Tail of the per-tick wall time over this run's iterations (Google Benchmark reports means/medians).
+  std::sort(tick_us.begin(), tick_us.end());
+  if (!tick_us.empty()) {
+    state.counters["p50_us"] = tick_us[tick_us.size() / 2];
+    state.counters["p99_us"] = tick_us[static_cast<std::size_t>(0.99 * static_cast<double>(tick_us.size() - 1))];
+    state.counters["max_us"] = tick_us.back();
   }
   state.SetLabel(idlearn::VariantName(config.variant));
 }
