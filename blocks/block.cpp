@@ -45,12 +45,14 @@ std::vector<int> Block::output_dependencies(int i) const {
 
 void Block::CalcTimeDerivatives(const BlockContext&, VectorView derivatives) const {
   if (derivatives.size() != 0) {
-    throw std::logic_error("block " + Describe() + " declares continuous state but does not override CalcTimeDerivatives");
+    throw std::logic_error("block " + Describe() +
+                           " declares continuous state but does not override CalcTimeDerivatives");
   }
 }
 
 InputPort Block::DeclareInputPort(std::string port_name, int size) {
-  if (size < 1) throw std::logic_error("input port '" + port_name + "' must have size >= 1, got " + std::to_string(size));
+  if (size < 1)
+    throw std::logic_error("input port '" + port_name + "' must have size >= 1, got " + std::to_string(size));
   for (const auto& d : inputs_) {
     if (d.name == port_name) throw std::logic_error("input port '" + port_name + "' declared twice");
   }
@@ -59,7 +61,8 @@ InputPort Block::DeclareInputPort(std::string port_name, int size) {
 }
 
 OutputPort Block::DeclareOutputPort(std::string port_name, int size, OutputCalc calc, DependsOn depends_on) {
-  if (size < 1) throw std::logic_error("output port '" + port_name + "' must have size >= 1, got " + std::to_string(size));
+  if (size < 1)
+    throw std::logic_error("output port '" + port_name + "' must have size >= 1, got " + std::to_string(size));
   for (const auto& d : outputs_) {
     if (d.name == port_name) throw std::logic_error("output port '" + port_name + "' declared twice");
   }

@@ -2,13 +2,12 @@
 /// @file
 /// Base class of every block: ports, state and periodic update declared in the constructor.
 
+#include <Eigen/Core>
 #include <functional>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "blocks/block_context.h"
 #include "blocks/block_workspace.h"
@@ -100,7 +99,8 @@ class Block {
   template <class Derived>
   void DeclarePeriodicUpdate(double period_sec, void (Derived::*update)(const BlockContext&, DiscreteValues&) const) {
     const Derived* self = static_cast<const Derived*>(this);
-    DeclarePeriodicUpdate(period_sec, [self, update](const BlockContext& c, DiscreteValues& n) { (self->*update)(c, n); });
+    DeclarePeriodicUpdate(period_sec,
+                          [self, update](const BlockContext& c, DiscreteValues& n) { (self->*update)(c, n); });
   }
   /// Declares continuous state starting at `initial`; the subclass overrides CalcTimeDerivatives().
   void DeclareContinuousState(const Eigen::VectorXd& initial);

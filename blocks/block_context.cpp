@@ -17,9 +17,8 @@ ConstVectorView BlockContext::input(InputPort port) const {
 ConstVectorView BlockContext::discrete_state(DiscreteStateIndex index) const {
   const BlockLayout& bl = context_->layout().blocks[block_index_];
   const int begin = bl.discrete_offsets[index.value];
-  const int end = index.value + 1 < static_cast<int>(bl.discrete_offsets.size())
-                      ? bl.discrete_offsets[index.value + 1]
-                      : bl.discrete_begin + bl.discrete_size;
+  const int end = index.value + 1 < static_cast<int>(bl.discrete_offsets.size()) ? bl.discrete_offsets[index.value + 1]
+                                                                                 : bl.discrete_begin + bl.discrete_size;
   return ConstVectorView(context_->discrete() + begin, end - begin);
 }
 
@@ -41,9 +40,8 @@ BlockWorkspace* BlockContext::raw_workspace() const { return context_->workspace
 VectorView DiscreteValues::get(DiscreteStateIndex index) {
   const BlockLayout& bl = context_->layout().blocks[block_index_];
   const int begin = bl.discrete_offsets[index.value];
-  const int end = index.value + 1 < static_cast<int>(bl.discrete_offsets.size())
-                      ? bl.discrete_offsets[index.value + 1]
-                      : bl.discrete_begin + bl.discrete_size;
+  const int end = index.value + 1 < static_cast<int>(bl.discrete_offsets.size()) ? bl.discrete_offsets[index.value + 1]
+                                                                                 : bl.discrete_begin + bl.discrete_size;
   return VectorView(context_->next_discrete() + begin, end - begin);
 }
 

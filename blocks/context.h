@@ -2,11 +2,10 @@
 /// @file
 /// All run-time values of one simulation of a diagram, in flat storage allocated once.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "blocks/block_context.h"
 #include "blocks/block_workspace.h"

@@ -10,7 +10,8 @@ DiagonalInertiaModel::DiagonalInertiaModel(const Eigen::VectorXd& inertia) : ine
   }
 }
 
-void DiagonalInertiaModel::CalcTorque(const Eigen::Ref<const Eigen::VectorXd>&, const Eigen::Ref<const Eigen::VectorXd>&,
+void DiagonalInertiaModel::CalcTorque(const Eigen::Ref<const Eigen::VectorXd>&,
+                                      const Eigen::Ref<const Eigen::VectorXd>&,
                                       const Eigen::Ref<const Eigen::VectorXd>& qdd, Eigen::Ref<Eigen::VectorXd> tau,
                                       BlockWorkspace*) const {
   tau = inertia_.cwiseProduct(qdd);

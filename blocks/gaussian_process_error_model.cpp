@@ -44,8 +44,9 @@ GaussianProcessErrorModel::GaussianProcessErrorModel(std::shared_ptr<const Inver
   Require(model_ != nullptr, "null inverse-dynamics model");
   const int n = params_.window_size;
   Require(n >= 2, "window_size must be >= 2, got " + std::to_string(n));
-  Require(params_.min_points >= 2 && params_.min_points <= n,
-          "min_points must be in [2, window_size=" + std::to_string(n) + "], got " + std::to_string(params_.min_points));
+  Require(
+      params_.min_points >= 2 && params_.min_points <= n,
+      "min_points must be in [2, window_size=" + std::to_string(n) + "], got " + std::to_string(params_.min_points));
   Require(params_.prediction_smoothing > 0.0 && params_.prediction_smoothing <= 1.0,
           "prediction_smoothing (kappa) must be in (0, 1], got " + std::to_string(params_.prediction_smoothing));
   ValidateHyperparameterUpdateSettings(params_.hyperparameters);
@@ -53,7 +54,8 @@ GaussianProcessErrorModel::GaussianProcessErrorModel(std::shared_ptr<const Inver
   const auto& hi = params_.hyperparameters.upper;
   const auto& th = params_.initial;
   Require(th.noise_std >= lo.noise_std && th.noise_std <= hi.noise_std && th.signal_std >= lo.signal_std &&
-              th.signal_std <= hi.signal_std && th.length_scale >= lo.length_scale && th.length_scale <= hi.length_scale,
+              th.signal_std <= hi.signal_std && th.length_scale >= lo.length_scale &&
+              th.length_scale <= hi.length_scale,
           "initial hyperparameters must lie within the bounds");
 
   num_joints_ = model_->num_joints();

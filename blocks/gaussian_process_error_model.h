@@ -3,10 +3,9 @@
 /// The drifting sliding-window GP that learns the rigid-body model's torque error (Section III,
 /// Algorithm 1 lines 2, 6 and 7).
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
-
-#include <Eigen/Core>
 
 #include "blocks/block.h"
 #include "blocks/inverse_dynamics_model.h"
@@ -37,9 +36,9 @@ class GaussianProcessErrorModel final : public Block {
  public:
   /// Configuration; ranges are checked by the constructor.
   struct Params {
-    int window_size = 50;                   ///< N >= 2 points
-    int min_points = 50;                    ///< points needed before predicting, in [2, N]
-    double prediction_smoothing = 0.1;      ///< kappa in (0, 1]
+    int window_size = 50;                          ///< N >= 2 points
+    int min_points = 50;                           ///< points needed before predicting, in [2, N]
+    double prediction_smoothing = 0.1;             ///< kappa in (0, 1]
     HyperparameterUpdateSettings hyperparameters;  ///< epsilon, steps, step size, bounds
     GpHyperparameters initial{1.0, 3.0, 1.0};      ///< theta at t = 0 (within the bounds)
   };

@@ -2,9 +2,8 @@
 /// @file
 /// The approximate rigid-body model tau = M_hat(q) qdd + h_hat(q, qdot) used by the controller.
 
-#include <memory>
-
 #include <Eigen/Core>
+#include <memory>
 
 #include "blocks/block_workspace.h"
 

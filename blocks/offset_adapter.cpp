@@ -12,7 +12,8 @@ OffsetAdapter::OffsetAdapter(int num_joints, double learning_rate, double smooth
     : num_joints_(num_joints), learning_rate_(learning_rate), smoothing_(smoothing) {
   if (num_joints < 1) throw std::invalid_argument("OffsetAdapter: num_joints must be >= 1");
   if (!(learning_rate >= 0.0) || !std::isfinite(learning_rate)) {
-    throw std::invalid_argument("OffsetAdapter: learning_rate must be finite and >= 0, got " + std::to_string(learning_rate));
+    throw std::invalid_argument("OffsetAdapter: learning_rate must be finite and >= 0, got " +
+                                std::to_string(learning_rate));
   }
   if (!(smoothing > 0.0 && smoothing <= 1.0)) {
     throw std::invalid_argument("OffsetAdapter: smoothing must be in (0, 1], got " + std::to_string(smoothing));

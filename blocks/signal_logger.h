@@ -2,10 +2,9 @@
 /// @file
 /// Records chosen output ports at every tick into memory sized for the whole run.
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "blocks/context.h"
 #include "blocks/port.h"

@@ -36,7 +36,7 @@ void SinusoidalTrajectory::EvaluateDerivative(double t, int order, double* out) 
   for (const Term& term : terms_) {
     const double w = kTwoPi * term.frequency_hz;
     const double phase = w * t + term.phase_rad;
-    const double value = order == 0 ? term.amplitude * std::sin(phase)
+    const double value = order == 0   ? term.amplitude * std::sin(phase)
                          : order == 1 ? term.amplitude * w * std::cos(phase)
                                       : -term.amplitude * w * w * std::sin(phase);
     out[term.joint] += value;

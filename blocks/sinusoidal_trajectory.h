@@ -2,9 +2,8 @@
 /// @file
 /// A desired joint trajectory made of sinusoids, with exact velocity and acceleration.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "blocks/block.h"
 

@@ -1,12 +1,12 @@
 #include "diagrams/config_loader.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <charconv>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <sstream>
-
-#include <yaml-cpp/yaml.h>
 
 namespace idlearn {
 namespace {
@@ -60,19 +60,21 @@ double ReadReal(const YAML::Node& node, const std::string& where) {
 
 KeySpec Real(std::string key, Range range, std::string meaning, std::function<double&(ScenarioConfig&)> field) {
   const std::string allowed = range.ToString();
-  return KeySpec{key, allowed, std::move(meaning),
-                 [=](ScenarioConfig& c, const YAML::Node& node, const std::string& where) {
-                   const double v = ReadReal(node, where);
-                   if (!range.Contains(v)) {
-                     throw ConfigError(where + ": value " + Range::Format(v) + " is outside the allowed range " + allowed);
-                   }
-                   field(c) = v;
-                 },
-                 [=](const ScenarioConfig& c) { return Range::Format(field(const_cast<ScenarioConfig&>(c))); }};
+  return KeySpec{
+      key, allowed, std::move(meaning),
+      [=](ScenarioConfig& c, const YAML::Node& node, const std::string& where) {
+        const double v = ReadReal(node, where);
+        if (!range.Contains(v)) {
+          throw ConfigError(where + ": value " + Range::Format(v) + " is outside the allowed range " + allowed);
+        }
+        field(c) = v;
+      },
+      [=](const ScenarioConfig& c) { return Range::Format(field(const_cast<ScenarioConfig&>(c))); }};
 }
 
 KeySpec Integer(std::string key, std::int64_t min, std::int64_t max, std::string meaning,
-                std::function<void(ScenarioConfig&, std::int64_t)> set, std::function<std::int64_t(const ScenarioConfig&)> get) {
+                std::function<void(ScenarioConfig&, std::int64_t)> set,
+                std::function<std::int64_t(const ScenarioConfig&)> get) {
   const std::string allowed = "integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
   return KeySpec{key, allowed, std::move(meaning),
                  [=](ScenarioConfig& c, const YAML::Node& node, const std::string& where) {
@@ -86,21 +88,21 @@ KeySpec Integer(std::string key, std::int64_t min, std::int64_t max, std::string
 }
 
 KeySpec Boolean(std::string key, std::string meaning, std::function<bool&(ScenarioConfig&)> field) {
-  return KeySpec{key, "true or false", std::move(meaning),
-                 [=](ScenarioConfig& c, const YAML::Node& node, const std::string& where) {
-                   try {
-                     field(c) = node.as<bool>();
-                   } catch (const YAML::Exception&) {
-                     throw ConfigError(where + ": expected true or false");
-                   }
-                 },
-                 [=](const ScenarioConfig& c) {
-                   return std::string(field(const_cast<ScenarioConfig&>(c)) ? "true" : "false");
-                 }};
+  return KeySpec{
+      key, "true or false", std::move(meaning),
+      [=](ScenarioConfig& c, const YAML::Node& node, const std::string& where) {
+        try {
+          field(c) = node.as<bool>();
+        } catch (const YAML::Exception&) {
+          throw ConfigError(where + ": expected true or false");
+        }
+      },
+      [=](const ScenarioConfig& c) { return std::string(field(const_cast<ScenarioConfig&>(c)) ? "true" : "false"); }};
 }
 
 KeySpec Choice(std::string key, std::string allowed, std::string meaning,
-               std::function<void(ScenarioConfig&, const std::string&)> set, std::function<std::string(const ScenarioConfig&)> get) {
+               std::function<void(ScenarioConfig&, const std::string&)> set,
+               std::function<std::string(const ScenarioConfig&)> get) {
   return KeySpec{key, allowed, std::move(meaning),
                  [=](ScenarioConfig& c, const YAML::Node& node, const std::string& where) {
                    if (!node.IsScalar()) throw ConfigError(where + ": expected one of " + allowed);
@@ -123,7 +125,8 @@ const std::vector<KeySpec>& Specs() {
           c.scenario = v;
         },
         [](const ScenarioConfig& c) { return c.scenario; }));
-    s.push_back(Real("duration_sec", kPositive, "simulated time [s]", [](ScenarioConfig& c) -> double& { return c.duration_sec; }));
+    s.push_back(Real("duration_sec", kPositive, "simulated time [s]",
+                     [](ScenarioConfig& c) -> double& { return c.duration_sec; }));
     s.push_back(Real("control_period_sec", Range{0.0, 1.0, true, false}, "control tick [s]",
                      [](ScenarioConfig& c) -> double& { return c.control_period_sec; }));
     s.push_back(Choice(
@@ -266,7 +269,8 @@ class Loader {
     bool is_axis = false;
     for (const auto& a : kSweepAxes) is_axis = is_axis || a == axis;
     if (!is_axis || spec == nullptr) {
-      throw ConfigError(source_ + ": unknown sweep axis 'sweep." + axis + "'; valid axes: sweep.variant, "
+      throw ConfigError(source_ + ": unknown sweep axis 'sweep." + axis +
+                        "'; valid axes: sweep.variant, "
                         "sweep.learning_rate, sweep.noise_std, sweep.seed");
     }
     std::vector<YAML::Node> items;
@@ -366,8 +370,8 @@ std::string DescribeConfigKeys() {
   out << "  name                                 label of the scenario in reports\n"
       << "  threads                              worker threads, integer in [0, 256] (0 = all cores)\n";
   for (const KeySpec& spec : Specs()) {
-    out << "  " << spec.key << std::string(spec.key.size() < 37 ? 37 - spec.key.size() : 1, ' ') << spec.meaning
-        << "; " << spec.allowed << ", default " << spec.get(defaults) << "\n";
+    out << "  " << spec.key << std::string(spec.key.size() < 37 ? 37 - spec.key.size() : 1, ' ') << spec.meaning << "; "
+        << spec.allowed << ", default " << spec.get(defaults) << "\n";
   }
   out << "  sweep.variant | sweep.learning_rate | sweep.noise_std | sweep.seed\n"
       << "                                       lists of values; every combination is one run\n";

@@ -14,9 +14,7 @@ const Block& Diagram::GetBlock(const std::string& name) const {
   throw std::invalid_argument("diagram has no block '" + name + "'; its blocks are: " + names);
 }
 
-OutputPort Diagram::source_of(InputPort input) const {
-  return sources_.at(input.block->index()).at(input.index);
-}
+OutputPort Diagram::source_of(InputPort input) const { return sources_.at(input.block->index()).at(input.index); }
 
 std::unique_ptr<Context> Diagram::CreateContext() const {
   std::vector<const Block*> blocks;
@@ -28,9 +26,9 @@ void Diagram::EvaluateOutputs(Context& context) const {
   double* signals = context.signals();
   for (const OutputPort& port : evaluation_order_) {
     const int b = port.block->index();
-    port.block->CalcOutput(context.block_context(b), port.index,
-                           VectorView(signals + layout_->blocks[b].output_offsets[port.index],
-                                      port.block->output_size(port.index)));
+    port.block->CalcOutput(
+        context.block_context(b), port.index,
+        VectorView(signals + layout_->blocks[b].output_offsets[port.index], port.block->output_size(port.index)));
   }
 }
 
@@ -57,7 +55,8 @@ void Diagram::CalcTimeDerivatives(Context& context, const double* x, double* xdo
   std::copy(x, x + layout_->continuous_size, context.continuous());
   for (int b : continuous_blocks_) {
     const BlockLayout& bl = layout_->blocks[b];
-    blocks_[b]->CalcTimeDerivatives(context.block_context(b), VectorView(xdot + bl.continuous_begin, bl.continuous_size));
+    blocks_[b]->CalcTimeDerivatives(context.block_context(b),
+                                    VectorView(xdot + bl.continuous_begin, bl.continuous_size));
   }
 }
 

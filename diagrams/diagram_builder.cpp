@@ -35,8 +35,8 @@ Diagram DiagramBuilder::Build() {
     if (block.name().empty()) throw std::invalid_argument("block #" + std::to_string(b) + " has an empty name");
     auto [it, inserted] = name_of.emplace(block.name(), b);
     if (!inserted) {
-      throw std::invalid_argument("duplicate block name '" + block.name() + "' (blocks #" +
-                                  std::to_string(it->second) + " and #" + std::to_string(b) + ")");
+      throw std::invalid_argument("duplicate block name '" + block.name() + "' (blocks #" + std::to_string(it->second) +
+                                  " and #" + std::to_string(b) + ")");
     }
     index_of[&block] = b;
   }
@@ -45,8 +45,8 @@ Diagram DiagramBuilder::Build() {
   auto describe_port = [](const Block* block, bool input, int index) -> std::string {
     if (block == nullptr) return input ? "a null input port" : "a null output port";
     const bool valid = index >= 0 && index < (input ? block->num_inputs() : block->num_outputs());
-    const std::string port = valid ? (input ? block->input_name(index) : block->output_name(index))
-                                   : "#" + std::to_string(index);
+    const std::string port =
+        valid ? (input ? block->input_name(index) : block->output_name(index)) : "#" + std::to_string(index);
     return std::string(input ? "input '" : "output '") + (block->name().empty() ? "(unnamed block)" : block->name()) +
            "." + port + "'";
   };
@@ -59,8 +59,9 @@ Diagram DiagramBuilder::Build() {
       const std::string connection = "Connect(" + describe_port(from.block, false, from.index) + " -> " +
                                      describe_port(to.block, true, to.index) + "): ";
       const bool null_side = !from_known ? from.block == nullptr : to.block == nullptr;
-      throw std::invalid_argument(connection + "the " + (!from_known ? "output" : "input") + " side " +
-                                  (null_side ? "is a null port" : "belongs to a block that was not added to this builder"));
+      throw std::invalid_argument(
+          connection + "the " + (!from_known ? "output" : "input") + " side " +
+          (null_side ? "is a null port" : "belongs to a block that was not added to this builder"));
     }
     const int out_size = from.block->output_size(from.index);
     const int in_size = to.block->input_size(to.index);
@@ -146,9 +147,9 @@ Diagram DiagramBuilder::Build() {
       const double ratio = block.update_period_sec() / tick;
       const double rounded = std::round(ratio);
       if (std::abs(ratio - rounded) > 1e-9 * rounded) {
-        throw std::invalid_argument("block '" + block.name() + "' updates every " +
-                                    std::to_string(block.update_period_sec()) +
-                                    " s, not an integer multiple of the diagram's base tick " + std::to_string(tick) + " s");
+        throw std::invalid_argument(
+            "block '" + block.name() + "' updates every " + std::to_string(block.update_period_sec()) +
+            " s, not an integer multiple of the diagram's base tick " + std::to_string(tick) + " s");
       }
       period_ticks[b] = static_cast<std::int64_t>(rounded);
       updating.push_back(b);

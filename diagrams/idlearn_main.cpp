@@ -1,5 +1,8 @@
 // The idlearn command-line runner: run provided or user scenarios, list them, draw their diagrams.
 
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,9 +13,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <fmt/format.h>
 
 #include "diagrams/config_loader.h"
 #include "diagrams/embedded_scenarios.h"
@@ -63,13 +63,13 @@ int Run(const std::string& config, const std::vector<std::string>& overrides, st
   if (out_dir.empty()) out_dir = "out/" + file.name;
   const std::vector<ScenarioConfig> runs = ExpandSweep(file);
   if (threads <= 0) threads = file.threads;
-  const int workers =
-      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::cerr << fmt::format("idlearn: scenario '{}': {} run(s) on {} thread(s)\n", file.name, runs.size(),
                            std::min<std::size_t>(workers, runs.size()));
   const auto start = std::chrono::steady_clock::now();
   const std::vector<RunResult> results = RunSweep(runs, workers, [&](int done, int total) {
-    if (!quiet) std::cerr << fmt::format("\r  [{:>4}/{}] runs done", done, total) << (done == total ? "\n" : "") << std::flush;
+    if (!quiet)
+      std::cerr << fmt::format("\r  [{:>4}/{}] runs done", done, total) << (done == total ? "\n" : "") << std::flush;
   });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -121,11 +121,11 @@ int main(int argc, char** argv) {
   int threads = 0;
   bool quiet = false;
   CLI::App* run = app.add_subcommand("run", "Run a scenario or sweep; write DIR/summary.json and DIR/table.md");
-  run->add_option("config", config,
-                  "Provided scenario name (see `idlearn list`) or path of a YAML scenario file")
+  run->add_option("config", config, "Provided scenario name (see `idlearn list`) or path of a YAML scenario file")
       ->capture_default_str();
-  run->add_option("--set", overrides, "Override a key, key=value in YAML syntax (repeatable), e.g. "
-                                      "--set gp.window_size=100 --set sweep.seed=[1,2]");
+  run->add_option("--set", overrides,
+                  "Override a key, key=value in YAML syntax (repeatable), e.g. "
+                  "--set gp.window_size=100 --set sweep.seed=[1,2]");
   run->add_option("--out", out_dir, "Output directory (default: out/<scenario name>)");
   run->add_option("--threads", threads, "Worker threads (default: the file's `threads`, else all cores)")
       ->check(CLI::Range(0, 256));

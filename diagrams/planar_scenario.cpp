@@ -117,8 +117,7 @@ RunResult PlanarScenario::Run() const {
   const auto desired = log.Signal("qdd_desired");
   const auto actual = log.Signal("qdd_actual");
   if (ticks > 1) {
-    result.tracking_error_acceleration =
-        (desired.topRows(ticks - 1) - actual.bottomRows(ticks - 1)).cwiseAbs().mean();
+    result.tracking_error_acceleration = (desired.topRows(ticks - 1) - actual.bottomRows(ticks - 1)).cwiseAbs().mean();
   }
   if (offset_) {
     result.mean_abs_offset = log.Signal("w").cwiseAbs().mean();

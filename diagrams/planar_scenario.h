@@ -30,12 +30,12 @@ struct RunResult {
   std::int64_t accepted_hyperparameter_updates = 0;
   std::int64_t rejected_hyperparameter_updates = 0;
   std::int64_t ticks = 0;
-  double wall_seconds = 0.0;                 ///< wall time of the whole run (build, simulate, metrics)
-  double tick_median_us = 0.0;               ///< median wall time of one Simulator::Step [us]
+  double wall_seconds = 0.0;    ///< wall time of the whole run (build, simulate, metrics)
+  double tick_median_us = 0.0;  ///< median wall time of one Simulator::Step [us]
   double tick_p99_us = 0.0;
   double tick_max_us = 0.0;
   std::int64_t integrator_steps = 0;
-  std::string csv_log;                       ///< the per-tick log if config.log_csv
+  std::string csv_log;  ///< the per-tick log if config.log_csv
 };
 
 /// The planar diagram: figure-eight reference -> tracking policy -> rbd feedforward (M_hat = 2.5 I)

@@ -1,15 +1,15 @@
 #include "diagrams/results_report.h"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "diagrams/config_loader.h"
 
@@ -110,7 +110,9 @@ std::string TableMarkdown(const ScenarioFile& file, const std::vector<RunResult>
   }
 
   out += "\n## Fig. 2 data: per learning rate, mean over noise levels <= 1e-3 and seeds\n\n";
-  out += "| learning rate | error CONST [m] | error GP+CONST [m] | mean abs w CONST [N] | mean abs w GP+CONST [N] | drop of mean abs w |\n";
+  out +=
+      "| learning rate | error CONST [m] | error GP+CONST [m] | mean abs w CONST [N] | mean abs w GP+CONST [N] | drop "
+      "of mean abs w |\n";
   out += "|---|---|---|---|---|---|\n";
   for (double rate : rates) {
     const double wc = offset_by_rate[{rate, kConst}].value();
@@ -137,8 +139,9 @@ std::string TableMarkdown(const ScenarioFile& file, const std::vector<RunResult>
       const auto& cell = offset_by_rate_noise[{rate, *it}];
       const double wc = cell[kConst].value();
       const double wg = cell[kGp].value();
-      out += fmt::format(" {} / {} ({}) |", Number(wc, 3), Number(wg, 3),
-                         std::isfinite(wc) && std::isfinite(wg) ? fmt::format("{:.1f}%", 100.0 * (1.0 - wg / wc)) : "-");
+      out +=
+          fmt::format(" {} / {} ({}) |", Number(wc, 3), Number(wg, 3),
+                      std::isfinite(wc) && std::isfinite(wg) ? fmt::format("{:.1f}%", 100.0 * (1.0 - wg / wc)) : "-");
     }
     out += "\n";
   }

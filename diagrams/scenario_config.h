@@ -33,21 +33,21 @@ struct ScenarioConfig {
     gp.hyperparameters.step_size = 1.0;
     gp.initial = GpHyperparameters{10.0, 3.0, 1.0};
   }
-  std::string scenario = "planar";  ///< which provided diagram to build
-  double duration_sec = 5.0;        ///< simulated time
-  double control_period_sec = 0.01; ///< control tick (100 Hz in the paper's planar study)
+  std::string scenario = "planar";   ///< which provided diagram to build
+  double duration_sec = 5.0;         ///< simulated time
+  double control_period_sec = 0.01;  ///< control tick (100 Hz in the paper's planar study)
   ControllerVariant variant = ControllerVariant::kGpConst;
-  double learning_rate = 0.5;       ///< eta of the offset adapter [N per m/s^2]
-  double offset_smoothing = 1.0;    ///< beta of the applied offset's exponential smoothing, (0, 1]
-  double noise_std = 1e-4;          ///< std of the Gaussian noise on measured positions [m]
-  std::int64_t seed = 1;            ///< seeds all noise of the run
-  double policy_kp = 0.0;           ///< tracking policy position gain [1/s^2]
-  double policy_kd = 0.0;           ///< tracking policy velocity gain [1/s]
-  double model_mass_kg = 2.5;       ///< M_hat = model_mass I (eq. 13)
-  PlanarPointMassPlant::Params plant;       ///< true M = 5 I plus unmodelled friction (eq. 12)
-  GaussianProcessErrorModel::Params gp;     ///< window, kappa, epsilon, steps, bounds
-  IntegratorSettings integrator;            ///< SUNDIALS method for the plant
-  bool log_csv = false;             ///< write one CSV log per run
+  double learning_rate = 0.5;            ///< eta of the offset adapter [N per m/s^2]
+  double offset_smoothing = 1.0;         ///< beta of the applied offset's exponential smoothing, (0, 1]
+  double noise_std = 1e-4;               ///< std of the Gaussian noise on measured positions [m]
+  std::int64_t seed = 1;                 ///< seeds all noise of the run
+  double policy_kp = 0.0;                ///< tracking policy position gain [1/s^2]
+  double policy_kd = 0.0;                ///< tracking policy velocity gain [1/s]
+  double model_mass_kg = 2.5;            ///< M_hat = model_mass I (eq. 13)
+  PlanarPointMassPlant::Params plant;    ///< true M = 5 I plus unmodelled friction (eq. 12)
+  GaussianProcessErrorModel::Params gp;  ///< window, kappa, epsilon, steps, bounds
+  IntegratorSettings integrator;         ///< SUNDIALS method for the plant
+  bool log_csv = false;                  ///< write one CSV log per run
 };
 
 /// Axes of a sweep: every combination of the listed values is one run (an empty axis keeps the base value).
@@ -63,7 +63,7 @@ struct ScenarioFile {
   std::string name = "scenario";  ///< label used in reports
   ScenarioConfig base;
   SweepSpec sweep;
-  int threads = 0;                ///< worker threads; 0 = one per hardware thread
+  int threads = 0;  ///< worker threads; 0 = one per hardware thread
 };
 
 /// The configurations of all runs of `file`, ordered variant, noise, learning rate, seed (outer to inner).

@@ -130,13 +130,12 @@ struct ArkodeExplicitIntegrator::Impl {
   [[noreturn]] void ThrowIntegrationFailure(int flag, double t_final_sec) const {
     sunrealtype t_reached = time_sec;
     ERKStepGetCurrentTime(memory, &t_reached);
-    std::string message = std::string(kMethod) + " failed with " + FlagName(flag) + " at t = " +
-                          std::to_string(t_reached) + " s while integrating from t = " +
-                          std::to_string(time_sec) + " s to t = " + std::to_string(t_final_sec) + " s";
+    std::string message =
+        std::string(kMethod) + " failed with " + FlagName(flag) + " at t = " + std::to_string(t_reached) +
+        " s while integrating from t = " + std::to_string(time_sec) + " s to t = " + std::to_string(t_final_sec) + " s";
     if (sundials_message[0] != '\0') message += " (" + std::string(sundials_message) + ")";
     if (rhs_exception[0] != '\0') {
-      message += "; the right-hand side threw at t = " + std::to_string(rhs_failure_time_sec) +
-                 " s: " + rhs_exception;
+      message += "; the right-hand side threw at t = " + std::to_string(rhs_failure_time_sec) + " s: " + rhs_exception;
     } else if (rhs_failed) {
       message += "; the right-hand side returned false at t = " + std::to_string(rhs_failure_time_sec) + " s";
     }
@@ -144,8 +143,7 @@ struct ArkodeExplicitIntegrator::Impl {
   }
 };
 
-ArkodeExplicitIntegrator::ArkodeExplicitIntegrator(int size, OdeRightHandSide rhs,
-                                                   const IntegratorSettings& settings)
+ArkodeExplicitIntegrator::ArkodeExplicitIntegrator(int size, OdeRightHandSide rhs, const IntegratorSettings& settings)
     : impl_(std::make_unique<Impl>()) {
   if (size < 1) {
     throw std::invalid_argument("ArkodeExplicitIntegrator: size = " + std::to_string(size) + " must be >= 1");
@@ -188,9 +186,8 @@ void ArkodeExplicitIntegrator::Reset(double t0_sec, const double* x0) {
 void ArkodeExplicitIntegrator::IntegrateTo(double t_final_sec, double* x) {
   Impl& impl = *impl_;
   if (!(t_final_sec > impl.time_sec)) {
-    throw std::invalid_argument(std::string(kMethod) + ": IntegrateTo(t_final_sec = " +
-                                std::to_string(t_final_sec) + ") must lie after the current time " +
-                                std::to_string(impl.time_sec) + " s");
+    throw std::invalid_argument(std::string(kMethod) + ": IntegrateTo(t_final_sec = " + std::to_string(t_final_sec) +
+                                ") must lie after the current time " + std::to_string(impl.time_sec) + " s");
   }
   impl.rhs_failed = false;
   impl.rhs_exception[0] = '\0';

@@ -107,8 +107,8 @@ struct CvodeIntegrator::Impl {
   // Dense difference-quotient Jacobian with CVODE's own increments (CVODE's built-in one allocates a
   // vector header per evaluation): column j is (f(t, y + inc_j e_j) - f(t, y)) / inc_j with
   // inc_j = max(sqrt(uround) |y_j|, min_inc / ewt_j), min_inc = 1000 |h| uround N ||f||_wrms (1 if f = 0).
-  static int DifferenceQuotientJacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian,
-                                        void* user_data, N_Vector tmp1, N_Vector /*tmp2*/, N_Vector /*tmp3*/) {
+  static int DifferenceQuotientJacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian, void* user_data,
+                                        N_Vector tmp1, N_Vector /*tmp2*/, N_Vector /*tmp3*/) {
     auto* self = static_cast<Impl*>(user_data);
     const int n = self->size;
     double* y_data = N_VGetArrayPointer(y);
@@ -174,13 +174,12 @@ struct CvodeIntegrator::Impl {
   [[noreturn]] void ThrowIntegrationFailure(int flag, double t_final_sec) const {
     sunrealtype t_reached = time_sec;
     CVodeGetCurrentTime(memory, &t_reached);
-    std::string message = std::string(method) + " failed with " + FlagName(flag) + " at t = " +
-                          std::to_string(t_reached) + " s while integrating from t = " +
-                          std::to_string(time_sec) + " s to t = " + std::to_string(t_final_sec) + " s";
+    std::string message =
+        std::string(method) + " failed with " + FlagName(flag) + " at t = " + std::to_string(t_reached) +
+        " s while integrating from t = " + std::to_string(time_sec) + " s to t = " + std::to_string(t_final_sec) + " s";
     if (sundials_message[0] != '\0') message += " (" + std::string(sundials_message) + ")";
     if (rhs_exception[0] != '\0') {
-      message += "; the right-hand side threw at t = " + std::to_string(rhs_failure_time_sec) +
-                 " s: " + rhs_exception;
+      message += "; the right-hand side threw at t = " + std::to_string(rhs_failure_time_sec) + " s: " + rhs_exception;
     } else if (rhs_failed) {
       message += "; the right-hand side returned false at t = " + std::to_string(rhs_failure_time_sec) + " s";
     }
@@ -250,9 +249,9 @@ void CvodeIntegrator::Reset(double t0_sec, const double* x0) {
 void CvodeIntegrator::IntegrateTo(double t_final_sec, double* x) {
   Impl& impl = *impl_;
   if (!(t_final_sec > impl.time_sec)) {
-    throw std::invalid_argument(std::string(impl.method) + ": IntegrateTo(t_final_sec = " +
-                                std::to_string(t_final_sec) + ") must lie after the current time " +
-                                std::to_string(impl.time_sec) + " s");
+    throw std::invalid_argument(std::string(impl.method) +
+                                ": IntegrateTo(t_final_sec = " + std::to_string(t_final_sec) +
+                                ") must lie after the current time " + std::to_string(impl.time_sec) + " s");
   }
   impl.rhs_failed = false;
   impl.rhs_exception[0] = '\0';

@@ -101,10 +101,10 @@ HyperparameterUpdateResult UpdateSmoothedHyperparameters(const Eigen::Ref<const 
   }
 
   const double epsilon = settings.smoothing;
-  result.candidate = Clamp({Blend(start.noise_std, theta.noise_std, epsilon),
-                            Blend(start.signal_std, theta.signal_std, epsilon),
-                            Blend(start.length_scale, theta.length_scale, epsilon)},
-                           settings);
+  result.candidate =
+      Clamp({Blend(start.noise_std, theta.noise_std, epsilon), Blend(start.signal_std, theta.signal_std, epsilon),
+             Blend(start.length_scale, theta.length_scale, epsilon)},
+            settings);
   bool accepted = false;
   if (!Equal(result.candidate, start)) {
     const bool fitted = gp->Fit(squared_distances, targets, result.candidate);

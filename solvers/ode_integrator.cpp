@@ -34,8 +34,7 @@ std::string IntegratorKindName(IntegratorKind kind) {
                               std::to_string(static_cast<int>(kind)));
 }
 
-std::unique_ptr<OdeIntegrator> MakeOdeIntegrator(int size, OdeRightHandSide rhs,
-                                                 const IntegratorSettings& settings) {
+std::unique_ptr<OdeIntegrator> MakeOdeIntegrator(int size, OdeRightHandSide rhs, const IntegratorSettings& settings) {
   if (size < 1) {
     throw std::invalid_argument("MakeOdeIntegrator: size = " + std::to_string(size) + " must be >= 1");
   }

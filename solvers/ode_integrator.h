@@ -58,7 +58,6 @@ class OdeIntegrator {
 
 /// Creates the integrator `settings.kind` for a state of `size` (>= 1) variables.
 /// Throws std::invalid_argument for a non-positive size or tolerance.
-std::unique_ptr<OdeIntegrator> MakeOdeIntegrator(int size, OdeRightHandSide rhs,
-                                                 const IntegratorSettings& settings);
+std::unique_ptr<OdeIntegrator> MakeOdeIntegrator(int size, OdeRightHandSide rhs, const IntegratorSettings& settings);
 
 }  // namespace idlearn

@@ -9,7 +9,7 @@ namespace idlearn {
 namespace {
 
 constexpr double kLogTwoPi = 1.8378770664093454835606594728112;  // log(2 pi)
-constexpr double kInitialRelativeJitter = 1e-10;                   // times trace(K) / n
+constexpr double kInitialRelativeJitter = 1e-10;                 // times trace(K) / n
 constexpr double kJitterGrowth = 10.0;
 constexpr int kJitterAttempts = 7;  // 1e-10 ... 1e-4 times trace(K) / n
 /// Below this exponent exp() is < 1e-304 relative to sigma_f^2: counted as exactly 0, which keeps
@@ -63,8 +63,8 @@ void SquaredExponentialGp::ComputeSquaredDistances(const Eigen::Ref<const Eigen:
                                                    Eigen::Ref<Eigen::MatrixXd> out) {
   const Eigen::Index n = inputs.cols();
   if (out.rows() != n || out.cols() != n) {
-    throw std::invalid_argument("SquaredExponentialGp::ComputeSquaredDistances: out must be " +
-                                Dimensions(n, n) + ", got " + Dimensions(out.rows(), out.cols()));
+    throw std::invalid_argument("SquaredExponentialGp::ComputeSquaredDistances: out must be " + Dimensions(n, n) +
+                                ", got " + Dimensions(out.rows(), out.cols()));
   }
   for (Eigen::Index j = 0; j < n; ++j) {
     out(j, j) = 0.0;
@@ -80,11 +80,10 @@ void SquaredExponentialGp::ComputeSquaredDistancesToPoint(const Eigen::Ref<const
                                                           const Eigen::Ref<const Eigen::VectorXd>& query,
                                                           Eigen::Ref<Eigen::VectorXd> out) {
   if (query.size() != inputs.rows() || out.size() != inputs.cols()) {
-    throw std::invalid_argument("SquaredExponentialGp::ComputeSquaredDistancesToPoint: inputs are " +
-                                Dimensions(inputs.rows(), inputs.cols()) + ", so query must have size " +
-                                std::to_string(inputs.rows()) + " (got " + std::to_string(query.size()) +
-                                ") and out size " + std::to_string(inputs.cols()) + " (got " +
-                                std::to_string(out.size()) + ")");
+    throw std::invalid_argument(
+        "SquaredExponentialGp::ComputeSquaredDistancesToPoint: inputs are " + Dimensions(inputs.rows(), inputs.cols()) +
+        ", so query must have size " + std::to_string(inputs.rows()) + " (got " + std::to_string(query.size()) +
+        ") and out size " + std::to_string(inputs.cols()) + " (got " + std::to_string(out.size()) + ")");
   }
   for (Eigen::Index i = 0; i < inputs.cols(); ++i) out(i) = (inputs.col(i) - query).squaredNorm();
 }
@@ -117,14 +116,16 @@ bool SquaredExponentialGp::Fit(const Eigen::Ref<const Eigen::MatrixXd>& squared_
                                 std::to_string(capacity_) + "], got " + std::to_string(n));
   }
   if (squared_distances.rows() != n || squared_distances.cols() != n) {
-    throw std::invalid_argument("SquaredExponentialGp::Fit: squared_distances must be " + Dimensions(n, n) +
-                                ", got " + Dimensions(squared_distances.rows(), squared_distances.cols()));
+    throw std::invalid_argument("SquaredExponentialGp::Fit: squared_distances must be " + Dimensions(n, n) + ", got " +
+                                Dimensions(squared_distances.rows(), squared_distances.cols()));
   }
   if (!IsPositiveFinite(theta.noise_std) || !IsPositiveFinite(theta.signal_std) ||
       !IsPositiveFinite(theta.length_scale)) {
-    throw std::invalid_argument("SquaredExponentialGp::Fit: noise_std, signal_std and length_scale must be "
-                                "finite and > 0, got " + std::to_string(theta.noise_std) + ", " +
-                                std::to_string(theta.signal_std) + ", " + std::to_string(theta.length_scale));
+    throw std::invalid_argument(
+        "SquaredExponentialGp::Fit: noise_std, signal_std and length_scale must be "
+        "finite and > 0, got " +
+        std::to_string(theta.noise_std) + ", " + std::to_string(theta.signal_std) + ", " +
+        std::to_string(theta.length_scale));
   }
 
   // Write into the slot that does not hold the checkpoint.
@@ -203,8 +204,8 @@ Eigen::Vector3d SquaredExponentialGp::LogLikelihoodGradient() {
     double quadratic = 0.0;
     for (Eigen::Index j = 0; j <= k; ++j) {
       const Eigen::Index below = k - j;
-      quadratic += u(j) * (derivative(j, j) * u(j) +
-                           2.0 * derivative.col(j).segment(j + 1, below).dot(u.segment(j + 1, below)));
+      quadratic +=
+          u(j) * (derivative(j, j) * u(j) + 2.0 * derivative.col(j).segment(j + 1, below).dot(u.segment(j + 1, below)));
     }
     trace_length += quadratic;
   }
@@ -238,7 +239,8 @@ double SquaredExponentialGp::Predict(const Eigen::Ref<const Eigen::VectorXd>& sq
 }
 
 double SquaredExponentialGp::PredictMean(const Eigen::Ref<const Eigen::VectorXd>& squared_distances_to_query,
-                                         const Eigen::Ref<const Eigen::VectorXd>& alpha, const GpHyperparameters& theta) {
+                                         const Eigen::Ref<const Eigen::VectorXd>& alpha,
+                                         const GpHyperparameters& theta) {
   const double signal_variance = theta.signal_std * theta.signal_std;
   const double scale = -0.5 / (theta.length_scale * theta.length_scale);
   double sum = 0.0;

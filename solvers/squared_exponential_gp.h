@@ -31,8 +31,7 @@ class SquaredExponentialGp {
   /// Writes out(i, j) = |x_i - x_j|^2 for the columns x_i of `inputs` (dimension x n). `out` must be
   /// n x n; it is filled completely (symmetric, zero diagonal). Throws std::invalid_argument on a size
   /// mismatch.
-  static void ComputeSquaredDistances(const Eigen::Ref<const Eigen::MatrixXd>& inputs,
-                                      Eigen::Ref<Eigen::MatrixXd> out);
+  static void ComputeSquaredDistances(const Eigen::Ref<const Eigen::MatrixXd>& inputs, Eigen::Ref<Eigen::MatrixXd> out);
   /// Writes out(i) = |x_i - query|^2 for the columns x_i of `inputs` (dimension x n); `query` has the
   /// inputs' dimension and `out` has size n. Also updates one row/column of a distance matrix when the
   /// data window slides. Throws std::invalid_argument on a size mismatch.
@@ -49,8 +48,8 @@ class SquaredExponentialGp {
   /// Returns false (and leaves size() == 0, i.e. the prior) if every attempt fails or the inputs are not
   /// finite. Throws std::invalid_argument if n < 1, n > capacity(), D is not n x n, or a hyperparameter
   /// is not finite and > 0.
-  bool Fit(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances,
-           const Eigen::Ref<const Eigen::VectorXd>& targets, const GpHyperparameters& theta);
+  bool Fit(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances, const Eigen::Ref<const Eigen::VectorXd>& targets,
+           const GpHyperparameters& theta);
 
   /// Gradient of log p(y | X, theta) of the current fit with respect to
   /// (log sigma_y, log sigma_f, log lambda), computed as 1/2 tr((alpha alpha^T - K^-1) dK/dphi).
@@ -103,14 +102,14 @@ class SquaredExponentialGp {
  private:
   /// Everything a fit produces; two of them allow checkpointing without copies.
   struct FitSlot {
-    Eigen::MatrixXd factor;                ///< Lower triangle: Cholesky factor L of K.
+    Eigen::MatrixXd factor;                   ///< Lower triangle: Cholesky factor L of K.
     Eigen::MatrixXd length_scale_derivative;  ///< Lower triangle: dK/dlog(lambda) = K_f .* D / lambda^2.
-    Eigen::VectorXd alpha;                 ///< K^-1 y.
+    Eigen::VectorXd alpha;                    ///< K^-1 y.
     GpHyperparameters theta{1.0, 1.0, 1.0};
     int size = 0;
     double log_marginal_likelihood = 0.0;
-    double data_fit = 0.0;       ///< y^T alpha.
-    double jitter = 0.0;         ///< Jitter added to the diagonal.
+    double data_fit = 0.0;  ///< y^T alpha.
+    double jitter = 0.0;    ///< Jitter added to the diagonal.
   };
 
   const FitSlot& Current() const { return slots_[current_]; }

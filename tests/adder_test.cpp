@@ -1,11 +1,11 @@
 #include "blocks/adder.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <memory>
 #include <stdexcept>
 #include <vector>
-
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 
 #include "blocks/block.h"
 #include "blocks/constant_source.h"

@@ -1,5 +1,7 @@
 #include "diagrams/config_loader.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <initializer_list>
@@ -7,8 +9,6 @@
 #include <string>
 #include <tuple>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "diagrams/embedded_scenarios.h"
 #include "diagrams/planar_scenario.h"
@@ -63,8 +63,8 @@ TEST(ConfigLoaderTest, UnknownKeyIsNamedAndTheValidKeysListed) {
 TEST(ConfigLoaderTest, ValidKeysIncludeFileSweepAndScenarioKeys) {
   const std::vector<std::string> keys = ValidConfigKeys();
   for (const char* key : {"name", "threads", "duration_sec", "gp.window_size", "gp.kappa", "gp.epsilon",
-                          "learning_rate", "noise_std", "offset.smoothing", "plant.friction.static",
-                          "sweep.variant", "sweep.learning_rate", "sweep.noise_std", "sweep.seed"}) {
+                          "learning_rate", "noise_std", "offset.smoothing", "plant.friction.static", "sweep.variant",
+                          "sweep.learning_rate", "sweep.noise_std", "sweep.seed"}) {
     EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
   }
   // Every key is described for --help.
@@ -89,9 +89,9 @@ TEST(ConfigLoaderTest, OutOfRangeValuesNameTheKeyAndTheRange) {
   // The same checks apply to values in the file, naming the file.
   EXPECT_TRUE(FailsWith("gp:\n  kappa: 1.01\n", {}, {"test.yaml", "gp.kappa", "(0, 1]"}));
   // Boundary values inside the ranges are accepted.
-  const ScenarioFile file =
-      LoadScenarioFile("", "test.yaml", {"gp.window_size=2", "gp.min_points=2", "gp.epsilon=1", "gp.kappa=1",
-                                         "noise_std=0", "learning_rate=0"});
+  const ScenarioFile file = LoadScenarioFile(
+      "", "test.yaml",
+      {"gp.window_size=2", "gp.min_points=2", "gp.epsilon=1", "gp.kappa=1", "noise_std=0", "learning_rate=0"});
   EXPECT_EQ(file.base.gp.window_size, 2);
   EXPECT_EQ(file.base.gp.hyperparameters.smoothing, 1.0);
   EXPECT_EQ(file.base.gp.prediction_smoothing, 1.0);
@@ -213,7 +213,8 @@ TEST(ConfigLoaderTest, PlanarTable1HasThePapersSetup) {
   EXPECT_EQ(c.gp.hyperparameters.smoothing, 0.5);
   EXPECT_EQ(c.gp.initial.noise_std, 10.0);
   EXPECT_EQ(c.gp.hyperparameters.upper.length_scale, 1e3);
-  EXPECT_EQ(file.sweep.variants, (std::vector<ControllerVariant>{ControllerVariant::kConst, ControllerVariant::kGpConst}));
+  EXPECT_EQ(file.sweep.variants,
+            (std::vector<ControllerVariant>{ControllerVariant::kConst, ControllerVariant::kGpConst}));
   EXPECT_EQ(file.sweep.noise_stds, (std::vector<double>{1e-2, 1e-3, 1e-4, 1e-5}));
   EXPECT_EQ(file.sweep.learning_rates.size(), 9u);
   EXPECT_EQ(file.sweep.seeds, (std::vector<std::int64_t>{1, 2, 3}));

@@ -1,13 +1,13 @@
 #include "blocks/constant_source.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 
 #include "blocks/adder.h"
 #include "blocks/context.h"

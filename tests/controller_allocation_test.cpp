@@ -1,9 +1,9 @@
 // The real-time property of the control loop: after Initialize(), a tick performs no heap allocation.
 
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <iostream>
-
-#include <gtest/gtest.h>
 
 #include "blocks/context.h"
 #include "diagrams/diagram.h"
@@ -81,8 +81,8 @@ TEST(ControllerAllocationTest, SimulatorStepWithPlantIntegrationDoesNotAllocate)
     allocations = counter.count();
   }
   if (allocations != 0) {
-    std::cerr << "[ controller_allocation ] Simulator::Step allocated " << allocations << " times in "
-              << kMeasuredTicks << " ticks (" << static_cast<double>(allocations) / kMeasuredTicks << " per tick)\n";
+    std::cerr << "[ controller_allocation ] Simulator::Step allocated " << allocations << " times in " << kMeasuredTicks
+              << " ticks (" << static_cast<double>(allocations) / kMeasuredTicks << " per tick)\n";
   }
   EXPECT_EQ(allocations, 0) << "heap allocations in " << kMeasuredTicks << " ticks of Simulator::Step";
   EXPECT_GT(simulator.integrator_statistics().steps, steps_before);  // the plant was integrated

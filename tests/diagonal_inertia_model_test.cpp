@@ -1,11 +1,11 @@
 #include "blocks/diagonal_inertia_model.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 
 namespace idlearn {
 namespace {
@@ -27,8 +27,8 @@ TEST(DiagonalInertiaModelTest, TorqueIsInertiaTimesAccelerationWhateverTheState)
 TEST(DiagonalInertiaModelTest, WritesIntoASegmentOfALargerVector) {
   const DiagonalInertiaModel model(Eigen::Vector2d(2.5, 2.5));
   Eigen::VectorXd storage = Eigen::VectorXd::Zero(4);
-  model.CalcTorque(Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d(2.0, -1.0),
-                   storage.segment(1, 2), nullptr);
+  model.CalcTorque(Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d(2.0, -1.0), storage.segment(1, 2),
+                   nullptr);
   EXPECT_EQ(storage, Eigen::Vector4d(0.0, 5.0, -2.5, 0.0));
 }
 

@@ -1,14 +1,14 @@
 #include "diagrams/diagram_builder.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <cstddef>
 #include <initializer_list>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 
 #include "blocks/adder.h"
 #include "blocks/block.h"
@@ -228,8 +228,8 @@ TEST(DiagramBuilderTest, ThreeBlockAlgebraicLoopListsOnlyTheCycle) {
   builder.Connect(sum.output("sum"), b.input("in"));
   builder.Connect(b.output("out"), c.input("in"));
   const std::string message = MessageOf<std::logic_error>([&] { builder.Build(); });
-  EXPECT_TRUE(ContainsAll(message, {"algebraic loop", "sum.u1", "sum.sum", "beta.in", "beta.out", "gamma.in",
-                                    "gamma.out"}));
+  EXPECT_TRUE(
+      ContainsAll(message, {"algebraic loop", "sum.u1", "sum.sum", "beta.in", "beta.out", "gamma.in", "gamma.out"}));
   // The source and the adder's other input are not part of the cycle.
   EXPECT_EQ(message.find("source"), std::string::npos) << message;
   EXPECT_EQ(message.find("sum.u0"), std::string::npos) << message;
@@ -295,7 +295,8 @@ TEST(DiagramBuilderTest, EvaluationOrderFollowsDependenciesNotInsertionOrder) {
 }
 
 TEST(DiagramBuilderTest, UpdatePeriodsThatAreNotIntegerMultiplesAreRejected) {
-  for (const auto& [fast, slow] : std::vector<std::pair<double, double>>{{0.002, 0.003}, {0.001, 0.0025}, {0.01, 0.015}}) {
+  for (const auto& [fast, slow] :
+       std::vector<std::pair<double, double>>{{0.002, 0.003}, {0.001, 0.0025}, {0.01, 0.015}}) {
     DiagramBuilder builder;
     builder.Add<Periodic>("fast", fast);
     builder.Add<Periodic>("slow", slow);

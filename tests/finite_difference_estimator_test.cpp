@@ -1,11 +1,11 @@
 #include "blocks/finite_difference_estimator.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
-
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 
 #include "blocks/block.h"
 #include "blocks/context.h"
@@ -22,7 +22,8 @@ constexpr double kDt = 0.01;
 struct Polynomial {
   Eigen::MatrixXd coefficients;  // joints x 4
   Eigen::VectorXd Value(double t) const {
-    return coefficients.col(0) + t * coefficients.col(1) + t * t * coefficients.col(2) + t * t * t * coefficients.col(3);
+    return coefficients.col(0) + t * coefficients.col(1) + t * t * coefficients.col(2) +
+           t * t * t * coefficients.col(3);
   }
   Eigen::VectorXd Velocity(double t) const {
     return coefficients.col(1) + 2.0 * t * coefficients.col(2) + 3.0 * t * t * coefficients.col(3);
@@ -57,7 +58,8 @@ Samples RunEstimator(const Polynomial& p, int ticks, bool set_initial_motion) {
   builder.Connect(source.output("q"), estimator.input("q"));
   const Diagram diagram = builder.Build();
   Simulator simulator(diagram);
-  if (set_initial_motion) estimator.SetInitialMotion(simulator.context(), p.Value(0.0), p.Velocity(0.0), p.Acceleration(0.0));
+  if (set_initial_motion)
+    estimator.SetInitialMotion(simulator.context(), p.Value(0.0), p.Velocity(0.0), p.Acceleration(0.0));
   Samples samples;
   simulator.AddMonitor([&](const Context& c) {
     samples.time.push_back(c.time_sec());
@@ -89,7 +91,7 @@ TEST(FiniteDifferenceEstimatorTest, AccelerationOfACubicIsTheCentralDifferenceOn
   Polynomial p;
   p.coefficients.resize(3, 4);
   p.coefficients << 0.3, -1.2, 2.5, 1.5,  //
-      -0.7, 0.4, -0.8, -2.0,                //
+      -0.7, 0.4, -0.8, -2.0,              //
       1.0, 0.0, 0.0, 0.5;
   const Samples s = RunEstimator(p, 60, false);
   for (int k = 2; k < 60; ++k) {

@@ -1,5 +1,9 @@
 #include "blocks/gaussian_process_error_model.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
 #include <deque>
@@ -10,10 +14,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Cholesky>
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 
 #include "blocks/adder.h"
 #include "blocks/block.h"
@@ -33,7 +33,7 @@ const Eigen::Vector2d kInertia(2.5, 1.5);
 /// Smooth, distinct per-tick signals for every input of the GP block, with optional corruptions.
 struct Script {
   std::set<std::int64_t> nan_actual_ticks;  // qdd_actual is NaN at these ticks
-  std::int64_t perturbed_tau_tick = -1;      // tau is changed at this tick only
+  std::int64_t perturbed_tau_tick = -1;     // tau is changed at this tick only
   Eigen::VectorXd Q(std::int64_t k) const {
     const double t = static_cast<double>(k);
     return Eigen::Vector2d(0.5 * std::sin(0.31 * t), 0.4 * std::cos(0.23 * t));
@@ -92,7 +92,7 @@ GaussianProcessErrorModel::Params SmallWindow() {
 /// What the block showed at each tick (the monitor runs after the outputs, before the updates).
 struct Record {
   std::vector<Eigen::VectorXd> psi;
-  std::vector<int> window_count;                   // after the updates of ticks < k
+  std::vector<int> window_count;                      // after the updates of ticks < k
   std::vector<std::vector<GpHyperparameters>> theta;  // per joint, after the updates of ticks < k
   int final_window_count = 0;
   std::int64_t rejected_samples = 0, accepted_updates = 0, rejected_updates = 0, jitter = 0;
@@ -240,9 +240,9 @@ TEST(GaussianProcessErrorModelTest, NonFiniteAccelerationIsRejectedAndNotIngeste
   for (int k = 0; k < kTicks; ++k) {
     ASSERT_EQ(record.window_count[k], window.count()) << "tick " << k;
     for (int j = 0; j < kJoints; ++j) {
-      psi[j] = (1.0 - kappa) * psi[j] +
-               (window.count() >= params.min_points ? kappa * window.PosteriorMean(Query(script, k), j, params.initial)
-                                                    : 0.0);
+      psi[j] = (1.0 - kappa) * psi[j] + (window.count() >= params.min_points
+                                             ? kappa * window.PosteriorMean(Query(script, k), j, params.initial)
+                                             : 0.0);
     }
     ASSERT_TRUE(record.psi[k].allFinite()) << "tick " << k;
     EXPECT_LT((record.psi[k] - psi).cwiseAbs().maxCoeff(), 1e-9) << "tick " << k;
@@ -272,14 +272,13 @@ TEST(GaussianProcessErrorModelTest, HyperparameterUpdatesStayInBoundsAndAreCount
       const GpHyperparameters& theta = record.theta[k][j];
       EXPECT_TRUE(theta.noise_std >= lo.noise_std && theta.noise_std <= hi.noise_std) << theta.noise_std;
       EXPECT_TRUE(theta.signal_std >= lo.signal_std && theta.signal_std <= hi.signal_std) << theta.signal_std;
-      EXPECT_TRUE(theta.length_scale >= lo.length_scale && theta.length_scale <= hi.length_scale)
-          << theta.length_scale;
+      EXPECT_TRUE(theta.length_scale >= lo.length_scale && theta.length_scale <= hi.length_scale) << theta.length_scale;
       changed = changed || theta.noise_std != params.initial.noise_std ||
                 theta.signal_std != params.initial.signal_std || theta.length_scale != params.initial.length_scale;
       // The prediction uses the fit at the hyperparameters currently held.
       if (k > 0 && window.count() >= params.min_points) {
-        const double expected = (1.0 - kappa) * record.psi[k - 1][j] +
-                                kappa * window.PosteriorMean(Query(script, k), j, theta);
+        const double expected =
+            (1.0 - kappa) * record.psi[k - 1][j] + kappa * window.PosteriorMean(Query(script, k), j, theta);
         EXPECT_NEAR(record.psi[k][j], expected, 1e-9) << "tick " << k << " joint " << j;
       }
     }
@@ -315,7 +314,8 @@ TEST(GaussianProcessErrorModelTest, TorqueLoopThroughPsiIsNoAlgebraicLoop) {
   auto& source = builder.Add<ScriptSource>("script", Script{});
   auto& gp = builder.Add<GaussianProcessErrorModel>("gp", model, SmallWindow(), kDt);
   auto& torque = builder.Add<Adder>("torque", 2, kJoints);
-  for (const char* port : {"q", "qdot", "qdd_desired", "qdd_actual"}) builder.Connect(source.output(port), gp.input(port));
+  for (const char* port : {"q", "qdot", "qdd_desired", "qdd_actual"})
+    builder.Connect(source.output(port), gp.input(port));
   builder.Connect(source.output("tau"), torque.input("u0"));
   builder.Connect(gp.output("psi"), torque.input("u1"));
   builder.Connect(torque.output("sum"), gp.input("tau"));
@@ -328,10 +328,9 @@ TEST(GaussianProcessErrorModelTest, TorqueLoopThroughPsiIsNoAlgebraicLoop) {
 }
 
 /// Passes if constructing the block with `params` throws std::invalid_argument mentioning `parts`.
-::testing::AssertionResult Rejects(const GaussianProcessErrorModel::Params& params,
-                                   std::initializer_list<std::string> parts,
-                                   std::shared_ptr<const InverseDynamicsModel> model =
-                                       std::make_shared<DiagonalInertiaModel>(kInertia)) {
+::testing::AssertionResult Rejects(
+    const GaussianProcessErrorModel::Params& params, std::initializer_list<std::string> parts,
+    std::shared_ptr<const InverseDynamicsModel> model = std::make_shared<DiagonalInertiaModel>(kInertia)) {
   try {
     GaussianProcessErrorModel gp(model, params, kDt);
   } catch (const std::invalid_argument& e) {

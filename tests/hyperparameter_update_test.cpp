@@ -68,7 +68,8 @@ Eigen::Vector3d ReferenceGradient(const Eigen::MatrixXd& x, const Eigen::VectorX
     Eigen::Vector3d plus = ToLog(theta), minus = ToLog(theta);
     plus(c) += h;
     minus(c) -= h;
-    gradient(c) = (ReferenceLogLikelihood(x, y, FromLog(plus)) - ReferenceLogLikelihood(x, y, FromLog(minus))) / (2 * h);
+    gradient(c) =
+        (ReferenceLogLikelihood(x, y, FromLog(plus)) - ReferenceLogLikelihood(x, y, FromLog(minus))) / (2 * h);
   }
   return gradient;
 }

@@ -1,5 +1,6 @@
 // End-to-end tests of the `idlearn` command-line program (diagrams/idlearn_main.cpp), run as a child process.
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -7,13 +8,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "diagrams/embedded_scenarios.h"
 
@@ -138,9 +137,9 @@ TEST_F(CliTest, DotPrintsTheDiagram) {
 
 TEST_F(CliTest, TinyRunWritesASummaryWithEveryRun) {
   const fs::path out = scratch_ / "tiny";
-  const Invocation r = Invoke({"run", "planar_table1", "--set", "sweep.learning_rate=[0.5]", "--set",
-                            "sweep.noise_std=[1e-4]", "--set", "sweep.seed=[1]", "--set", "duration_sec=0.5",
-                            "--threads", "1", "--quiet", "--out", out.string()});
+  const Invocation r =
+      Invoke({"run", "planar_table1", "--set", "sweep.learning_rate=[0.5]", "--set", "sweep.noise_std=[1e-4]", "--set",
+              "sweep.seed=[1]", "--set", "duration_sec=0.5", "--threads", "1", "--quiet", "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Only the two reports (written atomically: no temporary files left behind).
   EXPECT_EQ(Entries(out), (std::set<std::string>{"summary.json", "table.md"}));

@@ -1,14 +1,14 @@
 #include "blocks/noise_injector.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
 #include <stdexcept>
 #include <vector>
-
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 
 #include "blocks/block.h"
 #include "blocks/constant_source.h"

@@ -39,8 +39,7 @@ struct CoupledPendulums {
       const double left = i > 0 ? x[i - 1] : 0.0;
       const double right = i + 1 < kCount ? x[i + 1] : 0.0;
       xdot[i] = x[kCount + i];
-      xdot[kCount + i] = -9.81 * std::sin(x[i]) + 4.0 * (left - 2.0 * x[i] + right) - 0.3 * x[kCount + i] +
-                         torque[i];
+      xdot[kCount + i] = -9.81 * std::sin(x[i]) + 4.0 * (left - 2.0 * x[i] + right) - 0.3 * x[kCount + i] + torque[i];
     }
   }
 };
@@ -72,8 +71,8 @@ TEST_P(OdeIntegratorKindTest, HarmonicOscillatorMatchesClosedFormWithResetEachTi
   // Measured on 10 s: ARKODE 2e-13 (one step per tick); CVODE restarts at order 1 at every tick and
   // takes 6 (Adams) or 10 (BDF) steps per tick, accumulating 9e-5 (Adams) and 2.6e-4 (BDF).
   const double bound = GetParam() == IntegratorKind::kArkodeExplicit ? 1e-9
-                       : GetParam() == IntegratorKind::kCvodeAdams  ? 3e-4
-                                                                    : 1e-3;
+                       : GetParam() == IntegratorKind::kCvodeAdams   ? 3e-4
+                                                                     : 1e-3;
   EXPECT_LT(max_error, bound) << IntegratorKindName(GetParam());
 }
 

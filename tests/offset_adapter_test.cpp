@@ -1,14 +1,14 @@
 #include "blocks/offset_adapter.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <cmath>
 #include <initializer_list>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 
 #include "blocks/block.h"
 #include "blocks/context.h"
@@ -47,7 +47,7 @@ struct Outcome {
 };
 
 Outcome RunAdapter(const std::vector<Eigen::VectorXd>& desired, const std::vector<Eigen::VectorXd>& actual, double eta,
-            double beta) {
+                   double beta) {
   DiagramBuilder builder;
   auto& script = builder.Add<ScriptedAccelerations>("script", desired, actual);
   auto& adapter = builder.Add<OffsetAdapter>("offset", kJoints, eta, beta, kDt);
@@ -127,9 +127,9 @@ TEST(OffsetAdapterTest, NonFiniteMeasurementIsRejectedAndLearningContinues) {
   const Eigen::Vector2d d(1.0, 1.0);
   std::vector<Eigen::VectorXd> desired(kTicks, d);
   auto actual = ScriptedActual(kTicks);
-  actual[5][1] = kNaN;                                   // one component
+  actual[5][1] = kNaN;  // one component
   actual[9] = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
-  desired[12][0] = kNaN;                                 // pairs with actual[13]
+  desired[12][0] = kNaN;  // pairs with actual[13]
   const Outcome outcome = RunAdapter(desired, actual, kEta, 1.0);
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   for (int k = 0; k < kTicks; ++k) {

@@ -1,14 +1,14 @@
 #include "blocks/rbd_feedforward.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
 #include <cmath>
 #include <memory>
 #include <set>
 #include <stdexcept>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/LU>
-#include <gtest/gtest.h>
 
 #include "blocks/block.h"
 #include "blocks/constant_source.h"
@@ -118,9 +118,7 @@ TEST(RbdFeedforwardTest, PortsAndFeedthrough) {
   EXPECT_EQ(feedforward.model().num_joints(), 2);
 }
 
-TEST(RbdFeedforwardTest, RejectsANullModel) {
-  EXPECT_THROW(RbdFeedforward(nullptr), std::invalid_argument);
-}
+TEST(RbdFeedforwardTest, RejectsANullModel) { EXPECT_THROW(RbdFeedforward(nullptr), std::invalid_argument); }
 
 }  // namespace
 }  // namespace idlearn

@@ -1,13 +1,13 @@
 #include "blocks/signal_logger.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 
 #include "blocks/block.h"
 #include "blocks/context.h"
@@ -32,10 +32,7 @@ class TickSignals final : public Block {
         },
         DependsOn::Nothing());
     DeclareOutputPort(
-        "b", 1,
-        [](const BlockContext& c, VectorView out) {
-          out[0] = static_cast<double>(c.tick() * c.tick()) + 0.5;
-        },
+        "b", 1, [](const BlockContext& c, VectorView out) { out[0] = static_cast<double>(c.tick() * c.tick()) + 0.5; },
         DependsOn::Nothing());
     const DiscreteStateIndex count = DeclareDiscreteState("count", Eigen::VectorXd::Zero(1));
     DeclarePeriodicUpdate(kDt, [count](const BlockContext& c, DiscreteValues& next) {

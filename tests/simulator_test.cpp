@@ -1,5 +1,8 @@
 #include "diagrams/simulator.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -7,9 +10,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 
 #include "blocks/block.h"
 #include "blocks/constant_source.h"
@@ -53,9 +53,8 @@ class CopyOther final : public Block {
     x_ = DeclareDiscreteState("x", Eigen::VectorXd::Constant(1, initial));
     DeclareOutputPort(
         "x", 1, [this](const BlockContext& c, VectorView out) { out = c.discrete_state(x_); }, DependsOn::Nothing());
-    DeclarePeriodicUpdate(0.01, [this](const BlockContext& c, DiscreteValues& next) {
-      next.get(x_) = c.input(other_);
-    });
+    DeclarePeriodicUpdate(0.01,
+                          [this](const BlockContext& c, DiscreteValues& next) { next.get(x_) = c.input(other_); });
   }
   DiscreteStateIndex x() const { return x_; }
 
@@ -72,9 +71,8 @@ class ScriptedInput final : public Block {
     u_ = DeclareDiscreteState("u", Eigen::VectorXd::Constant(1, Script(0)));
     DeclareOutputPort(
         "u", 1, [this](const BlockContext& c, VectorView out) { out = c.discrete_state(u_); }, DependsOn::Nothing());
-    DeclarePeriodicUpdate(period_sec, [this](const BlockContext& c, DiscreteValues& next) {
-      next.get(u_)[0] = Script(c.tick() + 1);
-    });
+    DeclarePeriodicUpdate(
+        period_sec, [this](const BlockContext& c, DiscreteValues& next) { next.get(u_)[0] = Script(c.tick() + 1); });
   }
 
  private:

@@ -1,13 +1,13 @@
 #include "blocks/sinusoidal_trajectory.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <stdexcept>
 #include <vector>
-
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 
 #include "blocks/context.h"
 #include "diagrams/diagram.h"

@@ -21,8 +21,7 @@ constexpr double kPi = 3.14159265358979323846;
 double ReferenceKernel(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const GpHyperparameters& theta) {
   double squared = 0.0;
   for (Eigen::Index k = 0; k < a.size(); ++k) squared += (a(k) - b(k)) * (a(k) - b(k));
-  return theta.signal_std * theta.signal_std *
-         std::exp(-squared / (2.0 * theta.length_scale * theta.length_scale));
+  return theta.signal_std * theta.signal_std * std::exp(-squared / (2.0 * theta.length_scale * theta.length_scale));
 }
 
 Eigen::MatrixXd ReferenceCovariance(const Eigen::MatrixXd& inputs, const GpHyperparameters& theta) {
@@ -99,8 +98,7 @@ TEST(SquaredExponentialGpTest, SquaredDistancesMatchDirectDifferences) {
   Eigen::MatrixXd wrong(16, 17);
   EXPECT_THROW(SquaredExponentialGp::ComputeSquaredDistances(x, wrong), std::invalid_argument);
   Eigen::VectorXd wrong_query(4);
-  EXPECT_THROW(SquaredExponentialGp::ComputeSquaredDistancesToPoint(x, wrong_query, to_query),
-               std::invalid_argument);
+  EXPECT_THROW(SquaredExponentialGp::ComputeSquaredDistancesToPoint(x, wrong_query, to_query), std::invalid_argument);
 }
 
 TEST(SquaredExponentialGpTest, LogMarginalLikelihoodMatchesDenseComputation) {
@@ -111,8 +109,8 @@ TEST(SquaredExponentialGpTest, LogMarginalLikelihoodMatchesDenseComputation) {
   Eigen::MatrixXd d(n, n);
   SquaredExponentialGp::ComputeSquaredDistances(x, d);
   SquaredExponentialGp gp(50);
-  for (const GpHyperparameters theta : {GpHyperparameters{0.1, 1.0, 0.7}, GpHyperparameters{0.5, 0.3, 2.0},
-                                        GpHyperparameters{0.02, 2.0, 0.3}}) {
+  for (const GpHyperparameters theta :
+       {GpHyperparameters{0.1, 1.0, 0.7}, GpHyperparameters{0.5, 0.3, 2.0}, GpHyperparameters{0.02, 2.0, 0.3}}) {
     ASSERT_TRUE(gp.Fit(d, y, theta));
     EXPECT_EQ(gp.size(), n);
     EXPECT_EQ(gp.jitter(), 0.0);
@@ -132,8 +130,8 @@ TEST(SquaredExponentialGpTest, GradientMatchesCentralFiniteDifferences) {
   SquaredExponentialGp::ComputeSquaredDistances(x, d);
   SquaredExponentialGp gp(n);
   const double h = 1e-5;
-  for (const GpHyperparameters theta : {GpHyperparameters{0.1, 1.0, 0.7}, GpHyperparameters{0.6, 0.4, 2.5},
-                                        GpHyperparameters{0.05, 1.5, 0.25}}) {
+  for (const GpHyperparameters theta :
+       {GpHyperparameters{0.1, 1.0, 0.7}, GpHyperparameters{0.6, 0.4, 2.5}, GpHyperparameters{0.05, 1.5, 0.25}}) {
     ASSERT_TRUE(gp.Fit(d, y, theta));
     const Eigen::Vector3d gradient = gp.LogLikelihoodGradient();
     const Eigen::Vector3d log_theta = ToLog(theta);

@@ -1,13 +1,13 @@
 #include "blocks/tracking_policy.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <stdexcept>
 #include <vector>
-
-#include <Eigen/Core>
-#include <gtest/gtest.h>
 
 #include "blocks/block.h"
 #include "blocks/constant_source.h"

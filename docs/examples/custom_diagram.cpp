@@ -79,7 +79,7 @@ int main() {
   Context& context = simulator.context();
   Eigen::VectorXd q0(kJoints), v0(kJoints), a0(kJoints);
   reference.Evaluate(0.0, q0, v0, a0);
-  plant.SetState(context, q0, v0);              // start on the reference...
+  plant.SetState(context, q0, v0);                  // start on the reference...
   estimator.SetInitialMotion(context, q0, v0, a0);  // ...with a matching difference history
   context.SetRandomSeed(7);
 

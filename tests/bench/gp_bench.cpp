@@ -18,8 +18,8 @@
 namespace idlearn {
 namespace {
 
-constexpr int kSlidingSteps = 256;      // distinct windows cycled through
-constexpr double kTickSeconds = 0.01;   // one sample per 10 ms control tick
+constexpr int kSlidingSteps = 256;     // distinct windows cycled through
+constexpr double kTickSeconds = 0.01;  // one sample per 10 ms control tick
 constexpr int kJointsPlanar = 2;
 
 /// A joint-space trajectory (q, qdot, qddot stacked, dimension x samples) and per-joint torque-error
@@ -74,8 +74,9 @@ void BM_GpJointTick(benchmark::State& state) {
   for (auto _ : state) {
     const auto inputs = trajectory.inputs.middleCols(window, n);
     SquaredExponentialGp::ComputeSquaredDistances(inputs, distances);
-    accepted += UpdateSmoothedHyperparameters(distances, trajectory.targets.col(0).segment(window, n), settings,
-                                              &smoothed, &gp).accepted;
+    accepted +=
+        UpdateSmoothedHyperparameters(distances, trajectory.targets.col(0).segment(window, n), settings, &smoothed, &gp)
+            .accepted;
     SquaredExponentialGp::ComputeSquaredDistancesToPoint(inputs, trajectory.inputs.col(window + n), to_query);
     benchmark::DoNotOptimize(gp.Predict(to_query));
     window = (window + 1) % kSlidingSteps;
@@ -143,7 +144,8 @@ void BM_GpSquaredDistances(benchmark::State& state) {
 
 void Configure(benchmark::internal::Benchmark* benchmark) {
   benchmark->Unit(benchmark::kMicrosecond)->MinTime(0.1)->Repetitions(5)->ReportAggregatesOnly(true);
-  benchmark->ComputeStatistics("max", [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); });
+  benchmark->ComputeStatistics("max",
+                               [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); });
 }
 
 BENCHMARK(BM_GpJointTick)->ArgNames({"N", "D"})->ArgsProduct({{25, 50, 100}, {6, 21}})->Apply(Configure);

@@ -37,8 +37,7 @@ void RunIntervals(benchmark::State& state, IntegratorKind kind, const OdeRightHa
   }
   const IntegratorStatistics statistics = integrator->statistics();
   state.counters["steps"] = benchmark::Counter(static_cast<double>(statistics.steps) / static_cast<double>(k));
-  state.counters["rhs"] =
-      benchmark::Counter(static_cast<double>(statistics.rhs_evaluations) / static_cast<double>(k));
+  state.counters["rhs"] = benchmark::Counter(static_cast<double>(statistics.rhs_evaluations) / static_cast<double>(k));
 }
 
 // 7 pendulums coupled to their neighbours by springs, damped, with a held torque each (14 states).
@@ -50,8 +49,7 @@ void BM_CoupledPendulums1ms(benchmark::State& state, IntegratorKind kind) {
       const double left = i > 0 ? x[i - 1] : 0.0;
       const double right = i + 1 < kCount ? x[i + 1] : 0.0;
       xdot[i] = x[kCount + i];
-      xdot[kCount + i] =
-          -9.81 * std::sin(x[i]) + 4.0 * (left - 2.0 * x[i] + right) - 0.3 * x[kCount + i] + torque[i];
+      xdot[kCount + i] = -9.81 * std::sin(x[i]) + 4.0 * (left - 2.0 * x[i] + right) - 0.3 * x[kCount + i] + torque[i];
     }
     return true;
   };
