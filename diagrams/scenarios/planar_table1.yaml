@@ -1,4 +1,5 @@
-# The paper's planar 2-D study (Section IV-A, Table I, Fig. 2): a 5 kg point mass on two sliders
+# Table I and Fig. 2: the planar study's 216-run sweep (noise x learning rate x variant x seed).
+# The paper's planar 2-D study (Section IV-A): a 5 kg point mass on two sliders
 # (true M = 5 I, eq. 12) with friction and stiction, controlled through the approximate model
 # M_hat = 2.5 I (eq. 13) at 100 Hz along a 5 s figure eight; noise on measured positions.
 name: planar_table1
