@@ -31,6 +31,7 @@ struct ScenarioConfig {
   ScenarioConfig() {
     gp.hyperparameters.smoothing = 0.5;
     gp.hyperparameters.step_size = 1.0;
+    gp.hyperparameters.lower.noise_std = 1e-2;  // 0.01 N floor keeps K well conditioned on noise-free data
     gp.initial = GpHyperparameters{10.0, 3.0, 1.0};
   }
   std::string scenario = "planar";   ///< which provided diagram to build

@@ -33,7 +33,7 @@ gp:
   gradient_steps: 1
   step_size: 1.0
   initial: {noise_std: 10.0, signal_std: 3.0, length_scale: 1.0}
-  lower: {noise_std: 1.0e-4, signal_std: 1.0e-4, length_scale: 1.0e-3}
+  lower: {noise_std: 1.0e-2, signal_std: 1.0e-4, length_scale: 1.0e-3}
   upper: {noise_std: 1.0e3, signal_std: 1.0e3, length_scale: 1.0e3}
 integrator:
   kind: arkode
