@@ -1,11 +1,12 @@
 #include "diagrams/results_report.h"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -155,20 +156,21 @@ std::string TableMarkdown(const ScenarioFile& file, const std::vector<RunResult>
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& content) {
-  const std::string temporary = path + ".partial";
-  {
-    std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
-    if (!stream) throw std::runtime_error("cannot write '" + temporary + "'");
-    stream << content;
-    stream.flush();
-    if (!stream) {
-      std::remove(temporary.c_str());
-      throw std::runtime_error("cannot write '" + temporary + "'");
-    }
+  // A name unique to this process and call, so concurrent writers never share a temporary file.
+  static std::atomic<unsigned> counter{0};
+  const std::string temporary =
+      path + ".partial-" + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1));
+  std::FILE* file = std::fopen(temporary.c_str(), "wb");
+  if (file == nullptr) throw std::runtime_error("cannot write '" + path + "' (creating '" + temporary + "' failed)");
+  const bool written = std::fwrite(content.data(), 1, content.size(), file) == content.size() &&
+                       std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
+  if (std::fclose(file) != 0 || !written) {
+    std::remove(temporary.c_str());
+    throw std::runtime_error("cannot write '" + path + "' (writing '" + temporary + "' failed)");
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
     std::remove(temporary.c_str());
-    throw std::runtime_error("cannot rename '" + temporary + "' to '" + path + "'");
+    throw std::runtime_error("cannot write '" + path + "' (renaming '" + temporary + "' failed)");
   }
 }
 

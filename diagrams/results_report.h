@@ -18,8 +18,9 @@ std::string SummaryJson(const ScenarioFile& file, const std::vector<RunResult>& 
 /// and a per-configuration table.
 std::string TableMarkdown(const ScenarioFile& file, const std::vector<RunResult>& results);
 
-/// Writes `content` to `path` through a temporary file in the same directory and a rename, so `path`
-/// is either absent, its old version, or complete. Throws std::runtime_error naming the path.
+/// Writes `content` to `path` through a uniquely named temporary file in the same directory, flushed to
+/// disk, and a rename, so `path` is either absent, its old version, or complete. Throws
+/// std::runtime_error naming the path.
 void WriteFileAtomically(const std::string& path, const std::string& content);
 
 }  // namespace idlearn
