@@ -13,6 +13,7 @@
 #include "diagrams/embedded_scenarios.h"
 #include "diagrams/planar_scenario.h"
 #include "diagrams/scenario_config.h"
+#include "tests/error_message_assertions.h"
 
 namespace idlearn {
 namespace {
@@ -20,20 +21,8 @@ namespace {
 /// Passes if loading `yaml` with `overrides` throws ConfigError whose message contains every one of `parts`.
 ::testing::AssertionResult FailsWith(const std::string& yaml, const std::vector<std::string>& overrides,
                                      std::initializer_list<std::string> parts) {
-  try {
-    LoadScenarioFile(yaml, "test.yaml", overrides);
-  } catch (const ConfigError& e) {
-    const std::string message = e.what();
-    for (const std::string& part : parts) {
-      if (message.find(part) == std::string::npos) {
-        return ::testing::AssertionFailure() << "\"" << message << "\" does not contain \"" << part << "\"";
-      }
-    }
-    return ::testing::AssertionSuccess();
-  } catch (const std::exception& e) {
-    return ::testing::AssertionFailure() << "threw something other than ConfigError: " << e.what();
-  }
-  return ::testing::AssertionFailure() << "accepted";
+  return ::idlearn::testing::ThrowsWithMessage<ConfigError>([&] { LoadScenarioFile(yaml, "test.yaml", overrides); },
+                                                            parts);
 }
 
 /// Passes if overriding `key_value` on an empty file fails naming `parts`.

@@ -15,19 +15,12 @@
 #include "blocks/constant_source.h"
 #include "blocks/context.h"
 #include "diagrams/diagram.h"
+#include "tests/error_message_assertions.h"
 
 namespace idlearn {
 namespace {
 
-/// Passes if `text` contains every one of `parts`.
-::testing::AssertionResult ContainsAll(const std::string& text, std::initializer_list<std::string> parts) {
-  for (const std::string& part : parts) {
-    if (text.find(part) == std::string::npos) {
-      return ::testing::AssertionFailure() << "message \"" << text << "\" does not contain \"" << part << "\"";
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
+using ::idlearn::testing::ContainsAll;
 
 /// Runs `action`, which must throw exactly an `Exception` (or a subclass); returns its message.
 template <class Exception, class Action>

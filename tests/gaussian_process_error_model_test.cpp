@@ -22,6 +22,7 @@
 #include "diagrams/diagram.h"
 #include "diagrams/diagram_builder.h"
 #include "diagrams/simulator.h"
+#include "tests/error_message_assertions.h"
 
 namespace idlearn {
 namespace {
@@ -331,18 +332,8 @@ TEST(GaussianProcessErrorModelTest, TorqueLoopThroughPsiIsNoAlgebraicLoop) {
 ::testing::AssertionResult Rejects(
     const GaussianProcessErrorModel::Params& params, std::initializer_list<std::string> parts,
     std::shared_ptr<const InverseDynamicsModel> model = std::make_shared<DiagonalInertiaModel>(kInertia)) {
-  try {
-    GaussianProcessErrorModel gp(model, params, kDt);
-  } catch (const std::invalid_argument& e) {
-    const std::string message = e.what();
-    for (const std::string& part : parts) {
-      if (message.find(part) == std::string::npos) {
-        return ::testing::AssertionFailure() << "\"" << message << "\" lacks \"" << part << "\"";
-      }
-    }
-    return ::testing::AssertionSuccess();
-  }
-  return ::testing::AssertionFailure() << "accepted";
+  return ::idlearn::testing::ThrowsWithMessage<std::invalid_argument>(
+      [&] { GaussianProcessErrorModel gp(model, params, kDt); }, parts);
 }
 
 TEST(GaussianProcessErrorModelTest, ConstructorErrorsNameTheParameterAndRange) {

@@ -15,6 +15,7 @@
 #include "diagrams/diagram.h"
 #include "diagrams/diagram_builder.h"
 #include "diagrams/simulator.h"
+#include "tests/error_message_assertions.h"
 
 namespace idlearn {
 namespace {
@@ -150,18 +151,9 @@ TEST(OffsetAdapterTest, OutputReadsOnlyTheActualAcceleration) {
 
 /// Passes if constructing with these parameters throws std::invalid_argument whose message has `parts`.
 ::testing::AssertionResult RejectsWith(double eta, double beta, std::initializer_list<std::string> parts) {
-  try {
-    OffsetAdapter adapter(kJoints, eta, beta, kDt);
-  } catch (const std::invalid_argument& e) {
-    const std::string message = e.what();
-    for (const std::string& part : parts) {
-      if (message.find(part) == std::string::npos) {
-        return ::testing::AssertionFailure() << "\"" << message << "\" lacks \"" << part << "\"";
-      }
-    }
-    return ::testing::AssertionSuccess();
-  }
-  return ::testing::AssertionFailure() << "eta " << eta << ", beta " << beta << " accepted";
+  return ::idlearn::testing::ThrowsWithMessage<std::invalid_argument>(
+             [&] { OffsetAdapter adapter(kJoints, eta, beta, kDt); }, parts)
+         << " (eta " << eta << ", beta " << beta << ")";
 }
 
 TEST(OffsetAdapterTest, ConstructorErrorsNameTheParameterAndRange) {
