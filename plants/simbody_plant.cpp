@@ -301,6 +301,13 @@ void SimbodyPlant::CheckSize(const char* method, const char* what, Eigen::Index 
   }
 }
 
+void SimbodyPlant::CheckSizes(const char* method, Eigen::Index q_size, Eigen::Index u_size,
+                              Eigen::Index tau_size) const {
+  CheckSize(method, "q", q_size);
+  CheckSize(method, "u", u_size);
+  CheckSize(method, "tau", tau_size);
+}
+
 Eigen::MatrixXd SimbodyPlant::CalcMassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q) const {
   CheckSize("CalcMassMatrix", "q", q.size());
   const int n = num_mobilities_;
@@ -319,9 +326,7 @@ Eigen::MatrixXd SimbodyPlant::CalcMassMatrix(const Eigen::Ref<const Eigen::Vecto
 Eigen::VectorXd SimbodyPlant::CalcAcceleration(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                const Eigen::Ref<const Eigen::VectorXd>& u,
                                                const Eigen::Ref<const Eigen::VectorXd>& tau) const {
-  CheckSize("CalcAcceleration", "q", q.size());
-  CheckSize("CalcAcceleration", "u", u.size());
-  CheckSize("CalcAcceleration", "tau", tau.size());
+  CheckSizes("CalcAcceleration", q.size(), u.size(), tau.size());
   const int n = num_mobilities_;
   SimbodyPlantWorkspace workspace(nullptr, model_.get(), n);
   SetQU(workspace.state, q.data(), u.data(), n);
@@ -338,9 +343,7 @@ Eigen::VectorXd SimbodyPlant::CalcAcceleration(const Eigen::Ref<const Eigen::Vec
 Eigen::VectorXd SimbodyPlant::CalcReferenceAcceleration(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                         const Eigen::Ref<const Eigen::VectorXd>& u,
                                                         const Eigen::Ref<const Eigen::VectorXd>& tau) const {
-  CheckSize("CalcReferenceAcceleration", "q", q.size());
-  CheckSize("CalcReferenceAcceleration", "u", u.size());
-  CheckSize("CalcReferenceAcceleration", "tau", tau.size());
+  CheckSizes("CalcReferenceAcceleration", q.size(), u.size(), tau.size());
   const int n = num_mobilities_;
   SimTK::State state = model_->default_state;
   SetQU(state, q.data(), u.data(), n);

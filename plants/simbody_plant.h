@@ -99,6 +99,8 @@ class SimbodyPlant : public Block {
 
  private:
   void CheckSize(const char* method, const char* what, Eigen::Index size) const;
+  /// CheckSize for q, u and tau of `method`.
+  void CheckSizes(const char* method, Eigen::Index q_size, Eigen::Index u_size, Eigen::Index tau_size) const;
   void CalcPositions(const BlockContext& context, VectorView q) const;
   void CalcVelocities(const BlockContext& context, VectorView qdot) const;
 

@@ -71,11 +71,17 @@ Samples RunEstimator(const Polynomial& p, int ticks, bool set_initial_motion) {
   return samples;
 }
 
-TEST(FiniteDifferenceEstimatorTest, ExactForQuadratics) {
+/// q0(t) = 0.3 - 1.2 t + 2.5 t^2, q1(t) = -0.7 + 0.4 t - 0.8 t^2.
+Polynomial TwoJointQuadratic() {
   Polynomial p;
   p.coefficients.resize(2, 4);
   p.coefficients << 0.3, -1.2, 2.5, 0.0,  //
       -0.7, 0.4, -0.8, 0.0;
+  return p;
+}
+
+TEST(FiniteDifferenceEstimatorTest, ExactForQuadratics) {
+  const Polynomial p = TwoJointQuadratic();
   const Samples s = RunEstimator(p, 50, false);
   for (int k = 2; k < 50; ++k) {
     const double t = s.time[k];
@@ -108,10 +114,7 @@ TEST(FiniteDifferenceEstimatorTest, AccelerationOfACubicIsTheCentralDifferenceOn
 }
 
 TEST(FiniteDifferenceEstimatorTest, InitialMotionMakesTheFirstTicksConsistent) {
-  Polynomial p;
-  p.coefficients.resize(2, 4);
-  p.coefficients << 0.3, -1.2, 2.5, 0.0,  //
-      -0.7, 0.4, -0.8, 0.0;
+  const Polynomial p = TwoJointQuadratic();
   const Samples with = RunEstimator(p, 3, true);
   for (int k = 0; k < 3; ++k) {
     for (int j = 0; j < 2; ++j) {
