@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "blocks/context.h"
+#include "blocks/framework/context.h"
 
 namespace idlearn {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "blocks/context.h"
+#include "blocks/framework/context.h"
 #include "solvers/squared_exponential_gp.h"
 
 namespace idlearn {
@@ -69,14 +69,21 @@ GaussianProcessErrorModel::GaussianProcessErrorModel(std::shared_ptr<const Inver
   DeclareOutputPort("psi", j, &GaussianProcessErrorModel::CalcPrediction, DependsOn::Inputs({q_, qdot_, qdd_desired_}));
   window_inputs_ = DeclareDiscreteState("window_inputs", Eigen::VectorXd::Zero(input_dim_ * n));
   window_targets_ = DeclareDiscreteState("window_targets", Eigen::VectorXd::Zero(n * j));
-  window_meta_ = DeclareDiscreteState("window_meta", Eigen::VectorXd::Zero(2));
+  window_count_ = DeclareDiscreteState("window_count", Eigen::VectorXd::Zero(1));
+  window_next_slot_ = DeclareDiscreteState("window_next_slot", Eigen::VectorXd::Zero(1));
   Eigen::VectorXd theta(3 * j);
   for (int k = 0; k < j; ++k) theta.segment<3>(3 * k) << th.noise_std, th.signal_std, th.length_scale;
   theta_ = DeclareDiscreteState("theta", theta);
   alpha_ = DeclareDiscreteState("alpha", Eigen::VectorXd::Zero(n * j));
   psi_ = DeclareDiscreteState("psi", Eigen::VectorXd::Zero(j));
-  previous_ = DeclareDiscreteState("previous", Eigen::VectorXd::Zero(1 + 3 * j));
-  counters_ = DeclareDiscreteState("counters", Eigen::VectorXd::Zero(4));
+  has_previous_ = DeclareDiscreteState("has_previous_tick", Eigen::VectorXd::Zero(1));
+  previous_q_ = DeclareDiscreteState("previous_q", Eigen::VectorXd::Zero(j));
+  previous_qdot_ = DeclareDiscreteState("previous_qdot", Eigen::VectorXd::Zero(j));
+  previous_tau_ = DeclareDiscreteState("previous_tau", Eigen::VectorXd::Zero(j));
+  rejected_samples_ = DeclareDiscreteState("rejected_samples", Eigen::VectorXd::Zero(1));
+  jitter_recoveries_ = DeclareDiscreteState("jitter_recoveries", Eigen::VectorXd::Zero(1));
+  accepted_updates_ = DeclareDiscreteState("accepted_hyperparameter_updates", Eigen::VectorXd::Zero(1));
+  rejected_updates_ = DeclareDiscreteState("rejected_hyperparameter_updates", Eigen::VectorXd::Zero(1));
   DeclarePeriodicUpdate(period_sec, &GaussianProcessErrorModel::Update);
 }
 
@@ -90,7 +97,7 @@ void GaussianProcessErrorModel::Predict(const BlockContext& context, double* psi
   auto& ws = context.workspace<GpWorkspace>();
   const auto previous_psi = context.discrete_state(psi_);
   const double kappa = params_.prediction_smoothing;
-  const int count = static_cast<int>(context.discrete_state(window_meta_)[0]);
+  const int count = static_cast<int>(context.discrete_state(window_count_)[0]);
   const int j = num_joints_;
   ws.query << context.input(q_), context.input(qdot_), context.input(qdd_desired_);
   if (count < params_.min_points || !ws.query.allFinite()) {
@@ -121,33 +128,32 @@ void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValu
   const int n = params_.window_size;
   Predict(context, next.get(psi_).data());
 
-  VectorView counters = next.get(counters_);
-  VectorView meta = next.get(window_meta_);
-  const auto previous = context.discrete_state(previous_);
+  double& window_count = next.get(window_count_)[0];
+  double& next_slot = next.get(window_next_slot_)[0];
   bool ingested = false;
-  if (previous[0] != 0.0) {
+  if (context.discrete_state(has_previous_)[0] != 0.0) {
     // Algorithm 1, line 6: the point of the previous tick, now that its acceleration is known.
-    const auto q = previous.segment(1, j);
-    const auto qdot = previous.segment(1 + j, j);
-    const auto tau = previous.segment(1 + 2 * j, j);
+    const auto q = context.discrete_state(previous_q_);
+    const auto qdot = context.discrete_state(previous_qdot_);
+    const auto tau = context.discrete_state(previous_tau_);
     const auto qdd_actual = context.input(qdd_actual_);
     ws.point << q, qdot, qdd_actual;
     model_->CalcTorque(q, qdot, qdd_actual, ws.model_torque, ws.model.get());
     ws.target = tau - ws.model_torque;
     if (ws.point.allFinite() && ws.target.allFinite()) {
-      const int slot = static_cast<int>(meta[1]);
+      const int slot = static_cast<int>(next_slot);
       Eigen::Map<Eigen::MatrixXd>(next.get(window_inputs_).data(), input_dim_, n).col(slot) = ws.point;
       Eigen::Map<Eigen::MatrixXd> targets(next.get(window_targets_).data(), n, j);
       targets.row(slot) = ws.target.transpose();
-      meta[0] = std::min<double>(meta[0] + 1.0, n);
-      meta[1] = (slot + 1) % n;
+      window_count = std::min<double>(window_count + 1.0, n);
+      next_slot = (slot + 1) % n;
       ingested = true;
     } else {
-      counters[0] += 1.0;
+      next.get(rejected_samples_)[0] += 1.0;
     }
   }
 
-  const int count = static_cast<int>(meta[0]);
+  const int count = static_cast<int>(window_count);
   if (ingested && count >= 2) {
     // Algorithm 1, line 7: warm-started hyperparameter step, epsilon smoothing, likelihood acceptance.
     const Eigen::Map<const Eigen::MatrixXd> inputs(next.get(window_inputs_).data(), input_dim_, n);
@@ -162,42 +168,40 @@ void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValu
       const std::int64_t jitter_before = gp.jitter_recoveries();
       const HyperparameterUpdateResult result =
           UpdateSmoothedHyperparameters(distances, targets.col(k).head(count), params_.hyperparameters, &smoothed, &gp);
-      counters[1] += static_cast<double>(gp.jitter_recoveries() - jitter_before);
-      if (params_.hyperparameters.gradient_steps > 0) counters[result.accepted ? 2 : 3] += 1.0;
+      next.get(jitter_recoveries_)[0] += static_cast<double>(gp.jitter_recoveries() - jitter_before);
+      if (params_.hyperparameters.gradient_steps > 0) {
+        next.get(result.accepted ? accepted_updates_ : rejected_updates_)[0] += 1.0;
+      }
       theta.segment<3>(3 * k) << smoothed.noise_std, smoothed.signal_std, smoothed.length_scale;
       alpha.col(k).setZero();
       if (gp.size() == count) alpha.col(k).head(count) = gp.alpha();
     }
   }
 
-  VectorView stored = next.get(previous_);
-  const auto q = context.input(q_);
-  const auto qdot = context.input(qdot_);
-  const auto tau = context.input(tau_);
-  stored.segment(1, j) = q;
-  stored.segment(1 + j, j) = qdot;
-  stored.segment(1 + 2 * j, j) = tau;
-  stored[0] = 1.0;
+  next.get(previous_q_) = context.input(q_);
+  next.get(previous_qdot_) = context.input(qdot_);
+  next.get(previous_tau_) = context.input(tau_);
+  next.get(has_previous_)[0] = 1.0;
 }
 
 std::int64_t GaussianProcessErrorModel::RejectedSamples(const Context& context) const {
-  return static_cast<std::int64_t>(context.discrete_state(*this, counters_)[0]);
+  return static_cast<std::int64_t>(context.discrete_state(*this, rejected_samples_)[0]);
 }
 std::int64_t GaussianProcessErrorModel::JitterRecoveries(const Context& context) const {
-  return static_cast<std::int64_t>(context.discrete_state(*this, counters_)[1]);
+  return static_cast<std::int64_t>(context.discrete_state(*this, jitter_recoveries_)[0]);
 }
 std::int64_t GaussianProcessErrorModel::AcceptedUpdates(const Context& context) const {
-  return static_cast<std::int64_t>(context.discrete_state(*this, counters_)[2]);
+  return static_cast<std::int64_t>(context.discrete_state(*this, accepted_updates_)[0]);
 }
 std::int64_t GaussianProcessErrorModel::RejectedUpdates(const Context& context) const {
-  return static_cast<std::int64_t>(context.discrete_state(*this, counters_)[3]);
+  return static_cast<std::int64_t>(context.discrete_state(*this, rejected_updates_)[0]);
 }
 GpHyperparameters GaussianProcessErrorModel::Hyperparameters(const Context& context, int joint) const {
   const auto theta = context.discrete_state(*this, theta_);
   return {theta[3 * joint], theta[3 * joint + 1], theta[3 * joint + 2]};
 }
 int GaussianProcessErrorModel::WindowCount(const Context& context) const {
-  return static_cast<int>(context.discrete_state(*this, window_meta_)[0]);
+  return static_cast<int>(context.discrete_state(*this, window_count_)[0]);
 }
 
 }  // namespace idlearn

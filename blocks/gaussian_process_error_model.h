@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <memory>
 
-#include "blocks/block.h"
-#include "blocks/inverse_dynamics_model.h"
+#include "blocks/framework/block.h"
+#include "blocks/models/inverse_dynamics_model.h"
 #include "solvers/gp_hyperparameters.h"
 #include "solvers/hyperparameter_update.h"
 
@@ -71,14 +71,18 @@ class GaussianProcessErrorModel final : public Block {
   int num_joints_;
   int input_dim_;
   InputPort q_, qdot_, qdd_desired_, qdd_actual_, tau_;
-  DiscreteStateIndex window_inputs_;   // input_dim x N, column-major ring buffer
-  DiscreteStateIndex window_targets_;  // N x J, column j = targets of joint j
-  DiscreteStateIndex window_meta_;     // [count, next slot]
-  DiscreteStateIndex theta_;           // 3 x J: sigma_y, sigma_f, lambda
-  DiscreteStateIndex alpha_;           // N x J
-  DiscreteStateIndex psi_;             // J
-  DiscreteStateIndex previous_;        // [has previous, q (J), qdot (J), tau (J)]
-  DiscreteStateIndex counters_;        // [rejected samples, jitter recoveries, accepted, rejected updates]
+  DiscreteStateIndex window_inputs_;                              // input_dim x N, column-major ring buffer
+  DiscreteStateIndex window_targets_;                             // N x J, column j = targets of joint j
+  DiscreteStateIndex window_count_;                               // points in the window, <= N
+  DiscreteStateIndex window_next_slot_;                           // ring-buffer column the next point goes to
+  DiscreteStateIndex theta_;                                      // 3 x J: sigma_y, sigma_f, lambda
+  DiscreteStateIndex alpha_;                                      // N x J
+  DiscreteStateIndex psi_;                                        // J
+  DiscreteStateIndex has_previous_;                               // 1 once a tick has been stored below
+  DiscreteStateIndex previous_q_, previous_qdot_, previous_tau_;  // the previous tick's inputs (J each)
+  DiscreteStateIndex rejected_samples_;                           // non-finite points not ingested
+  DiscreteStateIndex jitter_recoveries_;
+  DiscreteStateIndex accepted_updates_, rejected_updates_;  // hyperparameter steps by the likelihood rule
 };
 
 }  // namespace idlearn

@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "blocks/block.h"
+#include "blocks/framework/block.h"
 
 namespace idlearn {
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "blocks/context.h"
+#include "blocks/framework/context.h"
 
 namespace idlearn {
 
@@ -24,7 +24,8 @@ OffsetAdapter::OffsetAdapter(int num_joints, double learning_rate, double smooth
   raw_offset_ = DeclareDiscreteState("raw_offset", Eigen::VectorXd::Zero(num_joints));
   offset_ = DeclareDiscreteState("offset", Eigen::VectorXd::Zero(num_joints));
   previous_qdd_desired_ = DeclareDiscreteState("previous_qdd_desired", Eigen::VectorXd::Zero(num_joints));
-  counters_ = DeclareDiscreteState("counters", Eigen::VectorXd::Zero(2));
+  has_previous_ = DeclareDiscreteState("has_previous_tick", Eigen::VectorXd::Zero(1));
+  rejected_samples_ = DeclareDiscreteState("rejected_samples", Eigen::VectorXd::Zero(1));
   DeclarePeriodicUpdate(period_sec, &OffsetAdapter::Update);
 }
 
@@ -33,7 +34,7 @@ bool OffsetAdapter::Advance(const BlockContext& context, double* raw, double* ap
   const auto applied_before = context.discrete_state(offset_);
   const auto qdd_actual = context.input(qdd_actual_);
   const auto qdd_desired = context.discrete_state(previous_qdd_desired_);
-  const bool learn = context.discrete_state(counters_)[0] != 0.0;  // a previous tick to learn from
+  const bool learn = context.discrete_state(has_previous_)[0] != 0.0;  // a previous tick to learn from
   const bool finite = qdd_actual.allFinite() && qdd_desired.allFinite();
   for (int i = 0; i < num_joints_; ++i) {
     double r = raw_before[i];
@@ -53,14 +54,13 @@ void OffsetAdapter::CalcOffset(const BlockContext& context, VectorView out) cons
 }
 
 void OffsetAdapter::Update(const BlockContext& context, DiscreteValues& next) const {
-  VectorView counters = next.get(counters_);
-  if (!Advance(context, next.get(raw_offset_).data(), next.get(offset_).data())) counters[1] += 1.0;
-  counters[0] = 1.0;
+  if (!Advance(context, next.get(raw_offset_).data(), next.get(offset_).data())) next.get(rejected_samples_)[0] += 1.0;
+  next.get(has_previous_)[0] = 1.0;
   next.get(previous_qdd_desired_) = context.input(qdd_desired_);
 }
 
 std::int64_t OffsetAdapter::RejectedSamples(const Context& context) const {
-  return static_cast<std::int64_t>(context.discrete_state(*this, counters_)[1]);
+  return static_cast<std::int64_t>(context.discrete_state(*this, rejected_samples_)[0]);
 }
 
 Eigen::VectorXd OffsetAdapter::Offset(const Context& context) const { return context.discrete_state(*this, offset_); }

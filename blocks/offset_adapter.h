@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "blocks/block.h"
+#include "blocks/framework/block.h"
 
 namespace idlearn {
 
@@ -43,7 +43,8 @@ class OffsetAdapter final : public Block {
   DiscreteStateIndex raw_offset_;
   DiscreteStateIndex offset_;
   DiscreteStateIndex previous_qdd_desired_;
-  DiscreteStateIndex counters_;  // [0] previous tick seen (0/1), [1] rejected samples
+  DiscreteStateIndex has_previous_;      // 1 once a tick's desired acceleration is stored
+  DiscreteStateIndex rejected_samples_;  // ticks whose non-finite acceleration was not learned from
 };
 
 }  // namespace idlearn

@@ -4,8 +4,8 @@
 
 #include <memory>
 
-#include "blocks/block.h"
-#include "blocks/inverse_dynamics_model.h"
+#include "blocks/framework/block.h"
+#include "blocks/models/inverse_dynamics_model.h"
 
 namespace idlearn {
 

@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "blocks/block.h"
+#include "blocks/framework/block.h"
 
 namespace idlearn {
 

@@ -2,7 +2,7 @@
 /// @file
 /// The policy pi(q, qdot) of Algorithm 1, line 1, for tracking a reference trajectory.
 
-#include "blocks/block.h"
+#include "blocks/framework/block.h"
 
 namespace idlearn {
 

@@ -1,27 +1,15 @@
-# Framework diagram layer (builder, diagram, simulator), provided scenarios and the command-line runner.
-file(GLOB IDLEARN_DIAGRAMS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER IDLEARN_DIAGRAMS_SOURCES EXCLUDE REGEX ".*/idlearn_main\\.cpp$")
-add_library(idlearn_diagrams STATIC ${IDLEARN_DIAGRAMS_SOURCES})
-target_link_libraries(idlearn_diagrams PUBLIC idlearn_plants idlearn_blocks idlearn_solvers
-                      PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
-idlearn_configure(idlearn_diagrams)
+# Layer 5: the provided scenario diagrams, each kind in its own folder with its config and key schema.
+idlearn_library(scenarios diagrams)
+file(GLOB IDLEARN_PLANAR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planar/*.cpp)
+target_sources(idlearn_scenarios PRIVATE ${IDLEARN_PLANAR_SOURCES})
+target_link_libraries(idlearn_scenarios PUBLIC idlearn_plants)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/idlearn_main.cpp)
-  add_executable(idlearn ${CMAKE_CURRENT_SOURCE_DIR}/idlearn_main.cpp)
-  target_link_libraries(idlearn PRIVATE idlearn_diagrams CLI11::CLI11 fmt::fmt)
-  idlearn_executable(idlearn)
-endif()
-
-# The provided scenarios are compiled into the library so `idlearn run` works without a source tree.
-file(GLOB IDLEARN_SCENARIO_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*.yaml)
-set(IDLEARN_SCENARIO_ENTRIES "")
-foreach(scenario_file ${IDLEARN_SCENARIO_FILES})
-  get_filename_component(scenario_name ${scenario_file} NAME_WE)
-  file(READ ${scenario_file} scenario_text)
-  string(APPEND IDLEARN_SCENARIO_ENTRIES
-         "    {\"${scenario_name}\", R\"idlearn_yaml(${scenario_text})idlearn_yaml\"},\n")
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${scenario_file})
-endforeach()
-configure_file(${CMAKE_CURRENT_SOURCE_DIR}/embedded_scenarios.cpp.in
-               ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cpp @ONLY)
-target_sources(idlearn_diagrams PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cpp)
+# The umbrella target: every layer.
+add_library(idlearn_idlearn INTERFACE)
+add_library(idlearn::idlearn ALIAS idlearn_idlearn)
+set_target_properties(idlearn_idlearn PROPERTIES EXPORT_NAME idlearn)
+target_link_libraries(idlearn_idlearn INTERFACE idlearn_scenarios idlearn_plants idlearn_blocks idlearn_framework
+                      idlearn_solvers)
+target_include_directories(idlearn_idlearn INTERFACE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_property(GLOBAL APPEND PROPERTY IDLEARN_LIBRARIES idlearn_idlearn)

@@ -256,6 +256,7 @@ SimbodyPlant::SimbodyPlant(SimbodyModelFactory build_model, std::optional<JointF
   q_ = DeclareOutputPort("q", nu, &SimbodyPlant::CalcPositions, DependsOn::Nothing());
   qdot_ = DeclareOutputPort("qdot", nu, &SimbodyPlant::CalcVelocities, DependsOn::Nothing());
   DeclareContinuousState(default_state_);
+  DeclareTimeDerivatives(&SimbodyPlant::CalcStateDerivatives);
 }
 
 SimbodyPlant::~SimbodyPlant() = default;
@@ -366,7 +367,7 @@ std::unique_ptr<BlockWorkspace> SimbodyPlant::MakeWorkspace() const {
   return workspace;
 }
 
-void SimbodyPlant::CalcTimeDerivatives(const BlockContext& context, VectorView derivatives) const {
+void SimbodyPlant::CalcStateDerivatives(const BlockContext& context, VectorView derivatives) const {
   auto& workspace = context.workspace<SimbodyPlantWorkspace>();
   const int n = num_mobilities_;
   const ConstVectorView x = context.continuous_state();

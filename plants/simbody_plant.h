@@ -11,8 +11,8 @@
 #include <memory>
 #include <optional>
 
-#include "blocks/block.h"
-#include "blocks/context.h"
+#include "blocks/framework/block.h"
+#include "blocks/framework/context.h"
 #include "plants/joint_friction.h"
 
 namespace idlearn {
@@ -65,7 +65,7 @@ class SimbodyPlant : public Block {
   /// for tests and setup, not for the control loop. Throws std::invalid_argument if q.size() != n.
   Eigen::MatrixXd CalcMassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q) const;
   /// udot (m/s^2 or rad/s^2) at (q, u) under generalized forces tau, friction included: the same
-  /// allocation-free computation as CalcTimeDerivatives, in a temporary workspace (so this call
+  /// allocation-free computation as CalcStateDerivatives, in a temporary workspace (so this call
   /// allocates). Throws std::invalid_argument on a size mismatch (all of size n).
   Eigen::VectorXd CalcAcceleration(const Eigen::Ref<const Eigen::VectorXd>& q,
                                    const Eigen::Ref<const Eigen::VectorXd>& u,
@@ -83,8 +83,9 @@ class SimbodyPlant : public Block {
   /// workspace State in place, realizes it to Stage::Dynamics and solves M(q) udot = tau - f(u) +
   /// (force elements) - (Coriolis, centrifugal, gyroscopic) with a preallocated Cholesky factorisation
   /// (Simbody's realize(Acceleration) allocates on every call). Allocation-free. Writes NaN into udot
-  /// if M(q) is not positive definite (the integrator then reports the failure).
-  void CalcTimeDerivatives(const BlockContext& context, VectorView derivatives) const override;
+  /// if M(q) is not positive definite (the integrator then reports the failure). Declared as this
+  /// block's time derivatives; the framework calls it through Block::CalcTimeDerivatives().
+  void CalcStateDerivatives(const BlockContext& context, VectorView derivatives) const;
 
  protected:
   /// Takes ownership of `model` (bodies and force elements already added) and realizes its topology.

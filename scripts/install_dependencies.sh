@@ -2,7 +2,7 @@
 # Installs the Debian packages idlearn builds, tests and plots with (uses sudo when not root).
 set -euo pipefail
 packages=(
-  build-essential cmake
+  build-essential cmake git clang-format
   libsimbody-dev libeigen3-dev libsundials-dev libceres-dev
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -1,8 +1,10 @@
-file(GLOB IDLEARN_SOLVERS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(idlearn_solvers STATIC ${IDLEARN_SOLVERS_SOURCES})
-target_include_directories(idlearn_solvers PUBLIC ${PROJECT_SOURCE_DIR})
+# Layer 1: pure numerics (integrators over SUNDIALS, GP regression, hyperparameter updates, statistics).
+idlearn_library(solvers solvers)
 target_link_libraries(idlearn_solvers PUBLIC Eigen3::Eigen
   PRIVATE SUNDIALS::arkode_static SUNDIALS::cvode_static SUNDIALS::nvecserial_static
           SUNDIALS::sunlinsoldense_static SUNDIALS::sunmatrixdense_static
           SUNDIALS::sunnonlinsolfixedpoint_static)
-idlearn_configure(idlearn_solvers)
+# SUNDIALS 6 is linked statically while libSimTKmath.so exports an older bundled SUNDIALS API: every
+# program that links this library keeps the static archives' symbols out of its dynamic symbol table,
+# so neither resolves to the other. INTERFACE, so it travels to consumers of the installed package.
+target_link_options(idlearn_solvers INTERFACE "LINKER:--exclude-libs,ALL")

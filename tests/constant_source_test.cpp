@@ -6,27 +6,16 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
-#include <string>
 #include <vector>
 
 #include "blocks/adder.h"
-#include "blocks/context.h"
-#include "diagrams/diagram.h"
-#include "diagrams/diagram_builder.h"
+#include "blocks/framework/context.h"
+#include "blocks/framework/diagram.h"
+#include "blocks/framework/diagram_builder.h"
+#include "tests/error_message_assertions.h"
 
 namespace idlearn {
 namespace {
-
-/// Message of the std::invalid_argument thrown by constructing a ConstantSource from `value`.
-std::string ConstructionError(const Eigen::VectorXd& value) {
-  try {
-    const ConstantSource source(value);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "did not throw";
-  return "";
-}
 
 TEST(ConstantSourceTest, OutputIsTheValueInABuiltDiagram) {
   Eigen::VectorXd value(3);
@@ -60,8 +49,8 @@ TEST(ConstantSourceTest, EmptyOrNonFiniteValueThrowsNamingTheClass) {
   const double inf = std::numeric_limits<double>::infinity();
   for (const Eigen::VectorXd& bad : std::vector<Eigen::VectorXd>{
            Eigen::VectorXd(), Eigen::Vector2d(1.0, nan), Eigen::Vector2d(inf, 0.0), Eigen::Vector3d(0.0, 0.0, -inf)}) {
-    const std::string message = ConstructionError(bad);
-    EXPECT_NE(message.find("ConstantSource"), std::string::npos) << message;
+    EXPECT_THROWS_MESSAGE(const ConstantSource source(bad), std::invalid_argument, "ConstantSource")
+        << "value (" << bad.transpose() << ")";
   }
 }
 

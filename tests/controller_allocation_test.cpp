@@ -5,11 +5,11 @@
 #include <cstdint>
 #include <iostream>
 
-#include "blocks/context.h"
-#include "diagrams/diagram.h"
-#include "diagrams/planar_scenario.h"
-#include "diagrams/scenario_config.h"
-#include "diagrams/simulator.h"
+#include "blocks/framework/context.h"
+#include "blocks/framework/diagram.h"
+#include "blocks/framework/simulator.h"
+#include "diagrams/planar/planar_config.h"
+#include "diagrams/planar/planar_scenario.h"
 #include "tests/allocation_counter.h"
 
 namespace idlearn {
@@ -18,8 +18,8 @@ namespace {
 constexpr int kWarmUpTicks = 60;  // > the 50-point window: the GP predicts and refits every tick
 constexpr int kMeasuredTicks = 100;
 
-ScenarioConfig GpConstConfig() {
-  ScenarioConfig config;  // the planar study's defaults
+PlanarConfig GpConstConfig() {
+  PlanarConfig config;  // the planar study's defaults
   config.variant = ControllerVariant::kGpConst;
   config.noise_std = 1e-4;
   return config;

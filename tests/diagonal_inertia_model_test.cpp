@@ -1,4 +1,4 @@
-#include "blocks/diagonal_inertia_model.h"
+#include "blocks/models/diagonal_inertia_model.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "diagrams/diagram_builder.h"
+#include "blocks/framework/diagram_builder.h"
 
 #include <gtest/gtest.h>
 
@@ -11,31 +11,16 @@
 #include <vector>
 
 #include "blocks/adder.h"
-#include "blocks/block.h"
 #include "blocks/constant_source.h"
-#include "blocks/context.h"
-#include "diagrams/diagram.h"
+#include "blocks/framework/block.h"
+#include "blocks/framework/context.h"
+#include "blocks/framework/diagram.h"
 #include "tests/error_message_assertions.h"
 
 namespace idlearn {
 namespace {
 
 using ::idlearn::testing::ContainsAll;
-
-/// Runs `action`, which must throw exactly an `Exception` (or a subclass); returns its message.
-template <class Exception, class Action>
-std::string MessageOf(Action action) {
-  try {
-    action();
-  } catch (const Exception& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "threw a different exception type: " << e.what();
-    return "";
-  }
-  ADD_FAILURE() << "did not throw";
-  return "";
-}
 
 std::size_t CountOccurrences(const std::string& text, const std::string& part) {
   std::size_t count = 0;
@@ -105,8 +90,7 @@ TEST(DiagramBuilderTest, OutputOfABlockOfAnotherBuilderIsRejectedNamingBothPorts
   DiagramBuilder builder;
   auto& sink = builder.Add<Sink>("sink", 2);
   builder.Connect(foreign.output("value"), sink.input("in"));
-  const std::string message = MessageOf<std::invalid_argument>([&] { builder.Build(); });
-  EXPECT_TRUE(ContainsAll(message, {"foreign_source", "value", "sink", "in", "not added"}));
+  EXPECT_THROWS_MESSAGE(builder.Build(), std::invalid_argument, "foreign_source", "value", "sink", "in", "not added");
 }
 
 TEST(DiagramBuilderTest, InputOfABlockOfAnotherBuilderIsRejectedNamingBothPorts) {
@@ -115,8 +99,7 @@ TEST(DiagramBuilderTest, InputOfABlockOfAnotherBuilderIsRejectedNamingBothPorts)
   DiagramBuilder builder;
   auto& source = builder.Add<ConstantSource>("source", Eigen::VectorXd::Zero(2));
   builder.Connect(source.output("value"), foreign.input("in"));
-  const std::string message = MessageOf<std::invalid_argument>([&] { builder.Build(); });
-  EXPECT_TRUE(ContainsAll(message, {"foreign_sink", "in", "source", "value", "not added"}));
+  EXPECT_THROWS_MESSAGE(builder.Build(), std::invalid_argument, "foreign_sink", "in", "source", "value", "not added");
 }
 
 TEST(DiagramBuilderTest, PortOfABlockNeverAddedIsRejected) {
@@ -124,16 +107,14 @@ TEST(DiagramBuilderTest, PortOfABlockNeverAddedIsRejected) {
   DiagramBuilder builder;
   auto& sink = builder.Add<Sink>("sink", 2);
   builder.Connect(lone->output("value"), sink.input("in"));
-  const std::string message = MessageOf<std::invalid_argument>([&] { builder.Build(); });
-  EXPECT_TRUE(ContainsAll(message, {"value", "sink", "in", "not added"}));
+  EXPECT_THROWS_MESSAGE(builder.Build(), std::invalid_argument, "value", "sink", "in", "not added");
 }
 
 TEST(DiagramBuilderTest, NullPortIsRejected) {
   DiagramBuilder builder;
   auto& sink = builder.Add<Sink>("sink", 2);
   builder.Connect(OutputPort{}, sink.input("in"));
-  const std::string message = MessageOf<std::invalid_argument>([&] { builder.Build(); });
-  EXPECT_TRUE(ContainsAll(message, {"null", "sink", "in"}));
+  EXPECT_THROWS_MESSAGE(builder.Build(), std::invalid_argument, "null", "sink", "in");
 }
 
 TEST(DiagramBuilderTest, SizeMismatchNamesBothPortsAndSizes) {
@@ -141,8 +122,7 @@ TEST(DiagramBuilderTest, SizeMismatchNamesBothPortsAndSizes) {
   auto& source = builder.Add<ConstantSource>("source", Eigen::VectorXd::Zero(3));
   auto& sink = builder.Add<Sink>("sink", 7);
   builder.Connect(source.output("value"), sink.input("in"));
-  const std::string message = MessageOf<std::invalid_argument>([&] { builder.Build(); });
-  EXPECT_TRUE(ContainsAll(message, {"source.value", "sink.in", "3", "7"}));
+  EXPECT_THROWS_MESSAGE(builder.Build(), std::invalid_argument, "source.value", "sink.in", "3", "7");
 }
 
 TEST(DiagramBuilderTest, InputConnectedTwiceNamesTheInputAndBothSources) {
@@ -152,8 +132,7 @@ TEST(DiagramBuilderTest, InputConnectedTwiceNamesTheInputAndBothSources) {
   auto& sink = builder.Add<Sink>("sink", 2);
   builder.Connect(first.output("value"), sink.input("in"));
   builder.Connect(second.output("value"), sink.input("in"));
-  const std::string message = MessageOf<std::invalid_argument>([&] { builder.Build(); });
-  EXPECT_TRUE(ContainsAll(message, {"sink.in", "first.value", "second.value", "twice"}));
+  EXPECT_THROWS_MESSAGE(builder.Build(), std::invalid_argument, "sink.in", "first.value", "second.value", "twice");
 }
 
 TEST(DiagramBuilderTest, UnconnectedInputIsNamed) {
@@ -161,9 +140,8 @@ TEST(DiagramBuilderTest, UnconnectedInputIsNamed) {
   auto& source = builder.Add<ConstantSource>("source", Eigen::VectorXd::Zero(2));
   auto& relay = builder.Add<Relay>("relay", 2, Feedthrough::kAll, true);
   builder.Connect(source.output("value"), relay.input("in"));  // "other" stays open
-  const std::string message = MessageOf<std::invalid_argument>([&] { builder.Build(); });
-  EXPECT_TRUE(ContainsAll(message, {"relay.other", "not connected"}));
-  EXPECT_EQ(message.find("relay.in'"), std::string::npos) << message;
+  EXPECT_THROWS_MESSAGE(builder.Build(), std::invalid_argument, "relay.other", "not connected",
+                        testing::Lacks("relay.in'"));
 }
 
 TEST(DiagramBuilderTest, DuplicateBlockNameIsNamed) {
@@ -171,8 +149,7 @@ TEST(DiagramBuilderTest, DuplicateBlockNameIsNamed) {
   builder.Add<ConstantSource>("twin", Eigen::VectorXd::Zero(1));
   builder.Add<Sink>("other", 1);
   builder.Add<ConstantSource>("twin", Eigen::VectorXd::Zero(1));
-  const std::string message = MessageOf<std::invalid_argument>([&] { builder.Build(); });
-  EXPECT_TRUE(ContainsAll(message, {"duplicate", "'twin'", "#0", "#2"}));
+  EXPECT_THROWS_MESSAGE(builder.Build(), std::invalid_argument, "duplicate", "'twin'", "#0", "#2");
 }
 
 TEST(DiagramBuilderTest, TwoBlockAlgebraicLoopListsTheCycle) {
@@ -181,8 +158,8 @@ TEST(DiagramBuilderTest, TwoBlockAlgebraicLoopListsTheCycle) {
   auto& b = builder.Add<Relay>("beta", 2, Feedthrough::kAll, false);
   builder.Connect(a.output("out"), b.input("in"));
   builder.Connect(b.output("out"), a.input("in"));
-  const std::string message = MessageOf<std::logic_error>([&] { builder.Build(); });
-  EXPECT_TRUE(ContainsAll(message, {"algebraic loop", "alpha.in", "alpha.out", "beta.in", "beta.out"}));
+  EXPECT_THROWS_MESSAGE(builder.Build(), std::logic_error, "algebraic loop", "alpha.in", "alpha.out", "beta.in",
+                        "beta.out");
   // Not misreported as one of the wiring errors.
   EXPECT_THROW(
       {
@@ -198,16 +175,8 @@ TEST(DiagramBuilderTest, SelfLoopIsAnAlgebraicLoop) {
   DiagramBuilder builder;
   auto& x = builder.Add<Relay>("selfish", 1, Feedthrough::kAll, false);
   builder.Connect(x.output("out"), x.input("in"));
-  std::string message;
-  try {
-    builder.Build();
-    ADD_FAILURE() << "a self loop through a feedthrough output was accepted";
-  } catch (const std::invalid_argument& e) {
-    ADD_FAILURE() << "reported as a wiring error: " << e.what();
-  } catch (const std::logic_error& e) {
-    message = e.what();
-  }
-  EXPECT_TRUE(ContainsAll(message, {"algebraic loop", "selfish.in", "selfish.out"}));
+  // Reported as the loop it is (no wiring error names an algebraic loop).
+  EXPECT_THROWS_MESSAGE(builder.Build(), std::logic_error, "algebraic loop", "selfish.in", "selfish.out");
 }
 
 TEST(DiagramBuilderTest, ThreeBlockAlgebraicLoopListsOnlyTheCycle) {
@@ -220,12 +189,9 @@ TEST(DiagramBuilderTest, ThreeBlockAlgebraicLoopListsOnlyTheCycle) {
   builder.Connect(c.output("out"), sum.input("u1"));
   builder.Connect(sum.output("sum"), b.input("in"));
   builder.Connect(b.output("out"), c.input("in"));
-  const std::string message = MessageOf<std::logic_error>([&] { builder.Build(); });
-  EXPECT_TRUE(
-      ContainsAll(message, {"algebraic loop", "sum.u1", "sum.sum", "beta.in", "beta.out", "gamma.in", "gamma.out"}));
   // The source and the adder's other input are not part of the cycle.
-  EXPECT_EQ(message.find("source"), std::string::npos) << message;
-  EXPECT_EQ(message.find("sum.u0"), std::string::npos) << message;
+  EXPECT_THROWS_MESSAGE(builder.Build(), std::logic_error, "algebraic loop", "sum.u1", "sum.sum", "beta.in", "beta.out",
+                        "gamma.in", "gamma.out", testing::Lacks("source"), testing::Lacks("sum.u0"));
 }
 
 TEST(DiagramBuilderTest, LoopThroughAnOutputThatReadsNoInputBuilds) {
@@ -259,8 +225,8 @@ TEST(DiagramBuilderTest, LoopThroughTheInputTheOutputDoesReadIsRejected) {
   builder.Connect(source.output("value"), a.input("in"));
   builder.Connect(a.output("out"), b.input("in"));
   builder.Connect(b.output("out"), a.input("other"));
-  const std::string message = MessageOf<std::logic_error>([&] { builder.Build(); });
-  EXPECT_TRUE(ContainsAll(message, {"algebraic loop", "selective.other", "selective.out", "feedthrough.in"}));
+  EXPECT_THROWS_MESSAGE(builder.Build(), std::logic_error, "algebraic loop", "selective.other", "selective.out",
+                        "feedthrough.in");
 }
 
 TEST(DiagramBuilderTest, EvaluationOrderFollowsDependenciesNotInsertionOrder) {
@@ -293,8 +259,7 @@ TEST(DiagramBuilderTest, UpdatePeriodsThatAreNotIntegerMultiplesAreRejected) {
     DiagramBuilder builder;
     builder.Add<Periodic>("fast", fast);
     builder.Add<Periodic>("slow", slow);
-    const std::string message = MessageOf<std::invalid_argument>([&] { builder.Build(); });
-    EXPECT_TRUE(ContainsAll(message, {"'slow'", "integer multiple"})) << fast << " " << slow;
+    EXPECT_THROWS_MESSAGE(builder.Build(), std::invalid_argument, "'slow'", "integer multiple") << fast << " " << slow;
   }
 }
 
@@ -343,13 +308,10 @@ TEST(DiagramBuilderTest, ToDotHasEveryBlockAndOneEdgePerConnection) {
 TEST(DiagramBuilderTest, UnknownPortNameListsTheBlocksPorts) {
   DiagramBuilder builder;
   auto& relay = builder.Add<Relay>("relay", 2, Feedthrough::kAll, true);
-  const std::string input_message = MessageOf<std::invalid_argument>([&] { relay.input("nope"); });
-  EXPECT_TRUE(ContainsAll(input_message, {"relay", "nope", "in", "other"}));
-  const std::string output_message = MessageOf<std::invalid_argument>([&] { relay.output("nope"); });
-  EXPECT_TRUE(ContainsAll(output_message, {"relay", "nope", "out"}));
+  EXPECT_THROWS_MESSAGE(relay.input("nope"), std::invalid_argument, "relay", "nope", "in", "other");
+  EXPECT_THROWS_MESSAGE(relay.output("nope"), std::invalid_argument, "relay", "nope", "out");
   auto& sink = builder.Add<Sink>("sink", 2);
-  const std::string none_message = MessageOf<std::invalid_argument>([&] { sink.output("nope"); });
-  EXPECT_TRUE(ContainsAll(none_message, {"sink", "nope", "(none)"}));
+  EXPECT_THROWS_MESSAGE(sink.output("nope"), std::invalid_argument, "sink", "nope", "(none)");
 }
 
 TEST(DiagramBuilderTest, GetBlockListsTheDiagramsBlocks) {
@@ -358,8 +320,7 @@ TEST(DiagramBuilderTest, GetBlockListsTheDiagramsBlocks) {
   builder.Add<Periodic>("second", 0.01);
   const Diagram diagram = builder.Build();
   EXPECT_EQ(diagram.GetBlock("second").name(), "second");
-  const std::string message = MessageOf<std::invalid_argument>([&] { diagram.GetBlock("third"); });
-  EXPECT_TRUE(ContainsAll(message, {"third", "first", "second"}));
+  EXPECT_THROWS_MESSAGE(diagram.GetBlock("third"), std::invalid_argument, "third", "first", "second");
 }
 
 }  // namespace

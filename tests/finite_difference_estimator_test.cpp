@@ -7,11 +7,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "blocks/block.h"
-#include "blocks/context.h"
-#include "diagrams/diagram.h"
-#include "diagrams/diagram_builder.h"
-#include "diagrams/simulator.h"
+#include "blocks/framework/block.h"
+#include "blocks/framework/context.h"
+#include "blocks/framework/diagram.h"
+#include "blocks/framework/diagram_builder.h"
+#include "blocks/framework/simulator.h"
 
 namespace idlearn {
 namespace {

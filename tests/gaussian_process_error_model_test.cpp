@@ -9,6 +9,7 @@
 #include <deque>
 #include <initializer_list>
 #include <limits>
+#include <map>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -16,12 +17,12 @@
 #include <vector>
 
 #include "blocks/adder.h"
-#include "blocks/block.h"
-#include "blocks/context.h"
-#include "blocks/diagonal_inertia_model.h"
-#include "diagrams/diagram.h"
-#include "diagrams/diagram_builder.h"
-#include "diagrams/simulator.h"
+#include "blocks/framework/block.h"
+#include "blocks/framework/context.h"
+#include "blocks/framework/diagram.h"
+#include "blocks/framework/diagram_builder.h"
+#include "blocks/framework/simulator.h"
+#include "blocks/models/diagonal_inertia_model.h"
 #include "tests/error_message_assertions.h"
 
 namespace idlearn {
@@ -293,6 +294,22 @@ TEST(GaussianProcessErrorModelTest, HyperparameterUpdatesStayInBoundsAndAreCount
   EXPECT_EQ(record.rejected_samples, 1);
 }
 
+TEST(GaussianProcessErrorModelTest, FlagsAndCountersAreNamedStatesOfOneValue) {
+  GaussianProcessErrorModel::Params params;
+  const GaussianProcessErrorModel gp(std::make_shared<DiagonalInertiaModel>(kInertia), params, kDt);
+  std::map<std::string, int> sizes;
+  for (int i = 0; i < gp.num_discrete_states(); ++i) {
+    sizes[gp.discrete_state_name(i)] = static_cast<int>(gp.default_discrete_state(i).size());
+  }
+  for (const char* name : {"window_count", "window_next_slot", "has_previous_tick", "rejected_samples",
+                           "jitter_recoveries", "accepted_hyperparameter_updates", "rejected_hyperparameter_updates"}) {
+    ASSERT_EQ(sizes.count(name), 1u) << name;
+    EXPECT_EQ(sizes[name], 1) << name;
+  }
+  EXPECT_EQ(sizes["previous_q"], 2);
+  EXPECT_EQ(sizes["previous_tau"], 2);
+}
+
 TEST(GaussianProcessErrorModelTest, PsiDoesNotReadTauOfTheSameTick) {
   const GaussianProcessErrorModel::Params params = SmallWindow();
   const GaussianProcessErrorModel gp(std::make_shared<DiagonalInertiaModel>(kInertia), params, kDt);
@@ -330,7 +347,7 @@ TEST(GaussianProcessErrorModelTest, TorqueLoopThroughPsiIsNoAlgebraicLoop) {
 
 /// Passes if constructing the block with `params` throws std::invalid_argument mentioning `parts`.
 ::testing::AssertionResult Rejects(
-    const GaussianProcessErrorModel::Params& params, std::initializer_list<std::string> parts,
+    const GaussianProcessErrorModel::Params& params, std::initializer_list<::idlearn::testing::MessagePart> parts,
     std::shared_ptr<const InverseDynamicsModel> model = std::make_shared<DiagonalInertiaModel>(kInertia)) {
   return ::idlearn::testing::ThrowsWithMessage<std::invalid_argument>(
       [&] { GaussianProcessErrorModel gp(model, params, kDt); }, parts);

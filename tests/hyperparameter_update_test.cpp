@@ -14,6 +14,7 @@
 
 #include "solvers/squared_exponential_gp.h"
 #include "tests/allocation_counter.h"
+#include "tests/error_message_assertions.h"
 
 namespace idlearn {
 namespace {
@@ -247,12 +248,7 @@ TEST(HyperparameterUpdateTest, HyperparametersStayWithinBounds) {
 
 TEST(HyperparameterUpdateTest, InvalidSettingsThrowNamingTheField) {
   const auto expect_message = [](const HyperparameterUpdateSettings& settings, const std::string& field) {
-    try {
-      ValidateHyperparameterUpdateSettings(settings);
-      ADD_FAILURE() << "no exception for " << field;
-    } catch (const std::invalid_argument& error) {
-      EXPECT_NE(std::string(error.what()).find(field), std::string::npos) << error.what();
-    }
+    EXPECT_THROWS_MESSAGE(ValidateHyperparameterUpdateSettings(settings), std::invalid_argument, field);
   };
   const HyperparameterUpdateSettings valid;
   EXPECT_NO_THROW(ValidateHyperparameterUpdateSettings(valid));

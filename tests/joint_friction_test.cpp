@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tests/allocation_counter.h"
+#include "tests/error_message_assertions.h"
 
 namespace idlearn {
 namespace {
@@ -154,12 +155,7 @@ TEST(JointFrictionTest, SharedCoefficientsServeAnyNumberOfJoints) {
 }
 
 void ExpectRejected(const JointFriction::Params& p, const std::string& field) {
-  try {
-    JointFriction friction(p);
-    ADD_FAILURE() << "expected std::invalid_argument for " << field;
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-  }
+  EXPECT_THROWS_MESSAGE(JointFriction friction(p), std::invalid_argument, field);
 }
 
 TEST(JointFrictionTest, RejectsInvalidCoefficientsNamingTheField) {
@@ -191,12 +187,8 @@ TEST(JointFrictionTest, RejectsInvalidCoefficientsNamingTheField) {
   EXPECT_NO_THROW(JointFriction friction(p));
   p = {};
   p.viscous = -1.0;
-  try {
-    JointFriction friction(std::vector<JointFriction::Params>{JointFriction::Params{}, p});
-    ADD_FAILURE() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("joint 1"), std::string::npos) << e.what();
-  }
+  EXPECT_THROWS_MESSAGE(JointFriction friction(std::vector<JointFriction::Params>{JointFriction::Params{}, p}),
+                        std::invalid_argument, "joint 1");
 }
 
 TEST(JointFrictionTest, CalcDoesNotAllocate) {

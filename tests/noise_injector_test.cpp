@@ -10,11 +10,12 @@
 #include <stdexcept>
 #include <vector>
 
-#include "blocks/block.h"
 #include "blocks/constant_source.h"
-#include "blocks/context.h"
-#include "diagrams/diagram.h"
-#include "diagrams/diagram_builder.h"
+#include "blocks/framework/block.h"
+#include "blocks/framework/context.h"
+#include "blocks/framework/diagram.h"
+#include "blocks/framework/diagram_builder.h"
+#include "tests/error_message_assertions.h"
 
 namespace idlearn {
 namespace {
@@ -165,15 +166,10 @@ TEST(NoiseInjectorTest, RejectsInvalidParameters) {
   sizes.bias = Eigen::Vector3d::Zero();
   EXPECT_THROW(NoiseInjector{sizes}, std::invalid_argument);
   EXPECT_THROW(NoiseInjector(NoiseInjector::GaussianNoise(0, 0.1)), std::invalid_argument);
-  try {
-    NoiseInjector injector(NoiseInjector::GaussianNoise(3, 0.1));
-    NoiseInjector::Params negative = NoiseInjector::GaussianNoise(3, 0.1);
-    negative.std[2] = -0.5;
-    NoiseInjector rejected(negative);
-    ADD_FAILURE() << "negative std accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("component 2"), std::string::npos) << e.what();
-  }
+  EXPECT_NO_THROW(NoiseInjector injector(NoiseInjector::GaussianNoise(3, 0.1)));
+  NoiseInjector::Params negative = NoiseInjector::GaussianNoise(3, 0.1);
+  negative.std[2] = -0.5;
+  EXPECT_THROWS_MESSAGE(NoiseInjector rejected(negative), std::invalid_argument, "component 2");
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "solvers/arkode_explicit_integrator.h"
 #include "solvers/cvode_integrator.h"
 #include "tests/allocation_counter.h"
+#include "tests/error_message_assertions.h"
 
 namespace idlearn {
 namespace {
@@ -122,15 +123,9 @@ TEST_P(OdeIntegratorKindTest, RhsReturningFalseThrowsRuntimeErrorNamingMethod) {
     failure_sec = failure;
     double x[1] = {1.0};
     integrator->Reset(2.0, x);
-    try {
-      integrator->IntegrateTo(2.0 + kTickSec, x);
-      ADD_FAILURE() << "IntegrateTo did not throw";
-    } catch (const std::runtime_error& e) {
-      const std::string message = e.what();
-      EXPECT_NE(message.find(method), std::string::npos) << message;
-      EXPECT_NE(message.find("t = 2.00"), std::string::npos) << message;
-      EXPECT_NE(message.find("returned false"), std::string::npos) << message;
-    }
+    EXPECT_THROWS_MESSAGE(integrator->IntegrateTo(2.0 + kTickSec, x), std::runtime_error, method, "t = 2.00",
+                          "returned false")
+        << "right-hand side failing from t = " << failure;
   }
   // The integrator recovers after a Reset: x' = -x from x = 1 over one tick.
   failure_sec = 1e9;
@@ -146,12 +141,7 @@ TEST_P(OdeIntegratorKindTest, RhsThrowingBecomesRuntimeError) {
       SettingsFor(GetParam()));
   double x[1] = {1.0};
   integrator->Reset(0.0, x);
-  try {
-    integrator->IntegrateTo(kTickSec, x);
-    FAIL() << "IntegrateTo did not throw";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("plant exploded"), std::string::npos) << e.what();
-  }
+  ASSERT_THROWS_MESSAGE(integrator->IntegrateTo(kTickSec, x), std::runtime_error, "plant exploded");
 }
 
 TEST_P(OdeIntegratorKindTest, IntegrateToRejectsTimeNotAfterCurrentTime) {
@@ -299,25 +289,12 @@ TEST(OdeIntegratorKindNameTest, ParseRoundTripsEveryKind) {
 }
 
 TEST(OdeIntegratorKindNameTest, ParseRejectsUnknownNameListingAllowedNames) {
-  try {
-    ParseIntegratorKind("rk4");
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    const std::string message = e.what();
-    for (const char* expected : {"rk4", "arkode", "cvode_adams", "cvode_bdf"}) {
-      EXPECT_NE(message.find(expected), std::string::npos) << message;
-    }
-  }
+  ASSERT_THROWS_MESSAGE(ParseIntegratorKind("rk4"), std::invalid_argument, "rk4", "arkode", "cvode_adams", "cvode_bdf");
 }
 
 // Expects MakeOdeIntegrator to throw std::invalid_argument mentioning `parameter`.
 void ExpectRejected(int size, OdeRightHandSide rhs, const IntegratorSettings& settings, const std::string& parameter) {
-  try {
-    MakeOdeIntegrator(size, std::move(rhs), settings);
-    ADD_FAILURE() << "no exception for " << parameter;
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(parameter), std::string::npos) << e.what();
-  }
+  EXPECT_THROWS_MESSAGE(MakeOdeIntegrator(size, std::move(rhs), settings), std::invalid_argument, parameter);
 }
 
 TEST(OdeIntegratorFactoryTest, RejectsInvalidArgumentsNamingTheParameter) {

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "blocks/block.h"
-#include "blocks/context.h"
-#include "diagrams/diagram.h"
-#include "diagrams/diagram_builder.h"
-#include "diagrams/simulator.h"
+#include "blocks/framework/block.h"
+#include "blocks/framework/context.h"
+#include "blocks/framework/diagram.h"
+#include "blocks/framework/diagram_builder.h"
+#include "blocks/framework/simulator.h"
 #include "tests/error_message_assertions.h"
 
 namespace idlearn {
@@ -49,8 +49,13 @@ struct Outcome {
 
 Outcome RunAdapter(const std::vector<Eigen::VectorXd>& desired, const std::vector<Eigen::VectorXd>& actual, double eta,
                    double beta) {
+  // The simulator evaluates the outputs once more after the last step (tick N): the script holds one
+  // more row, whose value no update reads.
+  std::vector<Eigen::VectorXd> desired_rows = desired, actual_rows = actual;
+  desired_rows.push_back(desired.back());
+  actual_rows.push_back(actual.back());
   DiagramBuilder builder;
-  auto& script = builder.Add<ScriptedAccelerations>("script", desired, actual);
+  auto& script = builder.Add<ScriptedAccelerations>("script", desired_rows, actual_rows);
   auto& adapter = builder.Add<OffsetAdapter>("offset", kJoints, eta, beta, kDt);
   builder.Connect(script.output("qdd_desired"), adapter.input("qdd_desired"));
   builder.Connect(script.output("qdd_actual"), adapter.input("qdd_actual"));
@@ -60,6 +65,8 @@ Outcome RunAdapter(const std::vector<Eigen::VectorXd>& desired, const std::vecto
   simulator.AddMonitor([&](const Context& c) { outcome.w.push_back(c.output(adapter.output("w"))); });
   simulator.Initialize();
   for (std::size_t k = 0; k < desired.size(); ++k) simulator.Step();
+  EXPECT_EQ(outcome.w.size(), desired.size() + 1);  // ticks 0..N, the final one included
+  outcome.w.resize(desired.size());
   outcome.final_offset = adapter.Offset(simulator.context());
   outcome.rejected = adapter.RejectedSamples(simulator.context());
   return outcome;
@@ -150,7 +157,8 @@ TEST(OffsetAdapterTest, OutputReadsOnlyTheActualAcceleration) {
 }
 
 /// Passes if constructing with these parameters throws std::invalid_argument whose message has `parts`.
-::testing::AssertionResult RejectsWith(double eta, double beta, std::initializer_list<std::string> parts) {
+::testing::AssertionResult RejectsWith(double eta, double beta,
+                                       std::initializer_list<::idlearn::testing::MessagePart> parts) {
   return ::idlearn::testing::ThrowsWithMessage<std::invalid_argument>(
              [&] { OffsetAdapter adapter(kJoints, eta, beta, kDt); }, parts)
          << " (eta " << eta << ", beta " << beta << ")";

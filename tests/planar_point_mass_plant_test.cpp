@@ -11,11 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "blocks/block.h"
-#include "blocks/context.h"
-#include "diagrams/diagram.h"
-#include "diagrams/diagram_builder.h"
-#include "diagrams/simulator.h"
+#include "blocks/framework/block.h"
+#include "blocks/framework/context.h"
+#include "blocks/framework/diagram.h"
+#include "blocks/framework/diagram_builder.h"
+#include "blocks/framework/simulator.h"
+#include "tests/error_message_assertions.h"
 
 namespace idlearn {
 namespace {
@@ -153,12 +154,8 @@ TEST(PlanarPointMassPlantTest, ParamsAndValidation) {
   EXPECT_EQ(plant.continuous_state_size(), 4);
   EXPECT_EQ(PlanarPointMassPlant(Frictionless()).friction(), nullptr);
   for (double bad : {0.0, -1.0, std::nan("")}) {
-    try {
-      PlanarPointMassPlant rejected(Frictionless(bad));
-      ADD_FAILURE() << "mass " << bad << " accepted";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("mass_kg"), std::string::npos) << e.what();
-    }
+    EXPECT_THROWS_MESSAGE(PlanarPointMassPlant rejected(Frictionless(bad)), std::invalid_argument, "mass_kg")
+        << "mass " << bad;
   }
   PlanarPointMassPlant::Params params;
   params.friction.smoothing_velocity = -0.01;
@@ -251,8 +248,8 @@ TEST(PlanarPointMassPlantTest, FrictionBringsTheMassToRestMonotonically) {
   simulator.AddMonitor([&](const Context& context) { log.emplace_back(context.continuous_state(plant)); });
   simulator.Initialize();
   simulator.AdvanceTo(5.0);
-  log.emplace_back(simulator.context().continuous_state(plant));
-  ASSERT_EQ(log.size(), 501u);
+  ASSERT_EQ(log.size(), 501u);  // ticks 0..500: the monitors also see the final state
+  EXPECT_EQ(log.back(), Eigen::Vector4d(simulator.context().continuous_state(plant)));
   for (std::size_t k = 1; k < log.size(); ++k) {
     for (int i = 0; i < 2; ++i) {
       // Speed never grows and the motion never reverses (friction is odd and zero only at rest).

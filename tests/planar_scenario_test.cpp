@@ -1,4 +1,4 @@
-#include "diagrams/planar_scenario.h"
+#include "diagrams/planar/planar_scenario.h"
 
 #include <gtest/gtest.h>
 
@@ -14,19 +14,19 @@
 #include <utility>
 #include <vector>
 
-#include "blocks/block.h"
-#include "blocks/context.h"
-#include "diagrams/diagram.h"
-#include "diagrams/scenario_config.h"
-#include "diagrams/simulator.h"
+#include "blocks/framework/block.h"
+#include "blocks/framework/context.h"
+#include "blocks/framework/diagram.h"
+#include "blocks/framework/simulator.h"
+#include "diagrams/planar/planar_config.h"
 
 namespace idlearn {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-ScenarioConfig Config(ControllerVariant variant, double learning_rate, double noise_std, std::int64_t seed = 1) {
-  ScenarioConfig c;
+PlanarConfig Config(ControllerVariant variant, double learning_rate, double noise_std, std::int64_t seed = 1) {
+  PlanarConfig c;
   c.variant = variant;
   c.learning_rate = learning_rate;
   c.noise_std = noise_std;
@@ -71,8 +71,9 @@ Csv ParseCsv(const std::string& text) {
     std::istringstream row(line);
     std::size_t c = 0;
     while (std::getline(row, cell, ',')) csv.columns[names.at(c++)].push_back(std::stod(cell));
-    if (c != names.size()) throw std::runtime_error("row " + std::to_string(csv.rows) + " has " + std::to_string(c) +
-                                                    " cells, header " + std::to_string(names.size()));
+    if (c != names.size())
+      throw std::runtime_error("row " + std::to_string(csv.rows) + " has " + std::to_string(c) + " cells, header " +
+                               std::to_string(names.size()));
     ++csv.rows;
   }
   return csv;
@@ -93,10 +94,10 @@ double MeanAbs(const Csv& csv, const std::string& a, const std::string& b = "") 
 bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
 
 TEST(PlanarScenarioTest, SameSeedReproducesEveryMetricAndAnotherSeedChangesTheNoise) {
-  ScenarioConfig config = Config(ControllerVariant::kGpConst, 0.5, 1e-4, 3);
+  PlanarConfig config = Config(ControllerVariant::kGpConst, 0.5, 1e-4, 3);
   config.log_csv = true;
-  const RunResult a = PlanarScenario(config).Run();
-  const RunResult b = PlanarScenario(config).Run();
+  const PlanarRunResult a = PlanarScenario(config).Run();
+  const PlanarRunResult b = PlanarScenario(config).Run();
   EXPECT_TRUE(SameBits(a.tracking_error_position, b.tracking_error_position));
   EXPECT_TRUE(SameBits(a.tracking_error_acceleration, b.tracking_error_acceleration));
   EXPECT_TRUE(SameBits(a.mean_abs_offset, b.mean_abs_offset));
@@ -111,22 +112,22 @@ TEST(PlanarScenarioTest, SameSeedReproducesEveryMetricAndAnotherSeedChangesTheNo
   EXPECT_EQ(a.csv_log, b.csv_log);  // the whole trajectory, not only its means
 
   config.seed = 4;
-  const RunResult c = PlanarScenario(config).Run();
+  const PlanarRunResult c = PlanarScenario(config).Run();
   EXPECT_NE(c.tracking_error_position, a.tracking_error_position);
   EXPECT_NE(c.csv_log, a.csv_log);
   // The same seed on a fresh scenario object again reproduces run a (no state leaks between runs).
   config.seed = 3;
   const PlanarScenario scenario(config);
-  const RunResult first = scenario.Run();
-  const RunResult second = scenario.Run();
+  const PlanarRunResult first = scenario.Run();
+  const PlanarRunResult second = scenario.Run();
   EXPECT_TRUE(SameBits(first.tracking_error_position, a.tracking_error_position));
   EXPECT_TRUE(SameBits(second.tracking_error_position, a.tracking_error_position));
 }
 
 TEST(PlanarScenarioTest, WithoutFeedbackTheWrongModelDriftsAndTheOffsetFixesIt) {
   // Fig. 1: M_hat = 2.5 I for the true 5 I plus unknown friction; no feedback terms.
-  const RunResult none = PlanarScenario(Config(ControllerVariant::kNone, 0.5, 0.0)).Run();
-  const RunResult constant = PlanarScenario(Config(ControllerVariant::kConst, 0.5, 0.0)).Run();
+  const PlanarRunResult none = PlanarScenario(Config(ControllerVariant::kNone, 0.5, 0.0)).Run();
+  const PlanarRunResult constant = PlanarScenario(Config(ControllerVariant::kConst, 0.5, 0.0)).Run();
   EXPECT_EQ(none.mean_abs_offset, 0.0);
   EXPECT_EQ(none.mean_abs_gp_feedforward, 0.0);
   EXPECT_GT(constant.mean_abs_offset, 0.0);
@@ -144,8 +145,8 @@ TEST(PlanarScenarioTest, WithoutFeedbackTheWrongModelDriftsAndTheOffsetFixesIt) 
 
 TEST(PlanarScenarioTest, GpHalvesTheTrackingErrorAndReducesTheOffsetAtLowNoise) {
   // The paper's claim (Table I at 1e-5: 0.018 vs 0.057; Fig. 2: smaller |w| with the GP).
-  const RunResult constant = PlanarScenario(Config(ControllerVariant::kConst, 0.5, 1e-5)).Run();
-  const RunResult gp = PlanarScenario(Config(ControllerVariant::kGpConst, 0.5, 1e-5)).Run();
+  const PlanarRunResult constant = PlanarScenario(Config(ControllerVariant::kConst, 0.5, 1e-5)).Run();
+  const PlanarRunResult gp = PlanarScenario(Config(ControllerVariant::kGpConst, 0.5, 1e-5)).Run();
   ASSERT_GT(constant.tracking_error_position, 0.0);
   EXPECT_LT(gp.tracking_error_position / constant.tracking_error_position, 0.5)
       << "GP+CONST " << gp.tracking_error_position << " CONST " << constant.tracking_error_position;
@@ -155,13 +156,18 @@ TEST(PlanarScenarioTest, GpHalvesTheTrackingErrorAndReducesTheOffsetAtLowNoise) 
 }
 
 TEST(PlanarScenarioTest, MetricsAreTheMeansOfTheLoggedSignals) {
-  ScenarioConfig config = Config(ControllerVariant::kGpConst, 0.3, 1e-4, 2);
+  PlanarConfig config = Config(ControllerVariant::kGpConst, 0.3, 1e-4, 2);
   config.log_csv = true;
-  const RunResult result = PlanarScenario(config).Run();
+  const PlanarRunResult result = PlanarScenario(config).Run();
   ASSERT_FALSE(result.csv_log.empty());
-  const Csv csv = ParseCsv(result.csv_log);
-  ASSERT_EQ(csv.rows, 500u);  // 5 s at 100 Hz
+  Csv csv = ParseCsv(result.csv_log);
+  // Rows of ticks 0..500: the 500 control ticks of 5 s at 100 Hz and the state after the last one.
+  ASSERT_EQ(csv.rows, 501u);
+  EXPECT_NEAR(csv["time_sec"].back(), 5.0, 1e-12);
   EXPECT_EQ(result.ticks, 500);
+  // The metrics average over the control ticks: drop the final state's row.
+  for (auto& [name, values] : csv.columns) values.pop_back();
+  csv.rows = 500;
   const auto& time = csv["time_sec"];
   for (std::size_t k = 0; k < csv.rows; ++k) ASSERT_NEAR(time[k], 0.01 * k, 1e-9) << "row " << k;
 
@@ -186,7 +192,8 @@ TEST(PlanarScenarioTest, MetricsAreTheMeansOfTheLoggedSignals) {
   double sum = 0.0;
   for (int j = 0; j < 2; ++j) {
     const std::string i = "[" + std::to_string(j) + "]";
-    for (std::size_t k = 1; k < csv.rows; ++k) sum += std::abs(csv["qdd_desired" + i][k - 1] - csv["qdd_actual" + i][k]);
+    for (std::size_t k = 1; k < csv.rows; ++k)
+      sum += std::abs(csv["qdd_desired" + i][k - 1] - csv["qdd_actual" + i][k]);
   }
   const double acceleration_error = sum / (2.0 * static_cast<double>(csv.rows - 1));
   EXPECT_NEAR(result.tracking_error_acceleration, acceleration_error, 1e-8 * (1.0 + acceleration_error));
@@ -199,9 +206,9 @@ TEST(PlanarScenarioTest, MetricsAreTheMeansOfTheLoggedSignals) {
 }
 
 TEST(PlanarScenarioTest, StartIsConsistentWithTheReference) {
-  ScenarioConfig config = Config(ControllerVariant::kConst, 0.5, 0.0);
+  PlanarConfig config = Config(ControllerVariant::kConst, 0.5, 0.0);
   config.log_csv = true;
-  const RunResult result = PlanarScenario(config).Run();
+  const PlanarRunResult result = PlanarScenario(config).Run();
   const Csv csv = ParseCsv(result.csv_log);
   ASSERT_GT(csv.rows, 2u);
   const Reference ref = FigureEight(0.0);
@@ -254,21 +261,21 @@ TEST(PlanarScenarioTest, VariantsContainOnlyTheirLearnedTerms) {
   ASSERT_NE(gp.offset_adapter(), nullptr);
   ASSERT_NE(gp.error_model(), nullptr);
   EXPECT_EQ(&gp.diagram().GetBlock("gp"), gp.error_model());
-  EXPECT_EQ(gp.error_model()->params().window_size, ScenarioConfig().gp.window_size);
+  EXPECT_EQ(gp.error_model()->params().window_size, PlanarConfig().gp.window_size);
 
   EXPECT_EQ(constant.diagram().num_blocks(), none.diagram().num_blocks() + 1);
   EXPECT_EQ(gp.diagram().num_blocks(), none.diagram().num_blocks() + 2);
 }
 
 TEST(PlanarScenarioTest, NormalRunRejectsNoSamples) {
-  const RunResult result = PlanarScenario(Config(ControllerVariant::kGpConst, 0.5, 1e-4)).Run();
+  const PlanarRunResult result = PlanarScenario(Config(ControllerVariant::kGpConst, 0.5, 1e-4)).Run();
   EXPECT_EQ(result.rejected_samples, 0);
   EXPECT_TRUE(std::isfinite(result.tracking_error_position));
   EXPECT_GT(result.integrator_steps, 0);
 }
 
 TEST(PlanarScenarioTest, InvalidParametersAreRejectedAtConstruction) {
-  ScenarioConfig config = Config(ControllerVariant::kGpConst, 0.5, 1e-4);
+  PlanarConfig config = Config(ControllerVariant::kGpConst, 0.5, 1e-4);
   config.gp.window_size = 1;
   config.gp.min_points = 1;
   EXPECT_THROW(PlanarScenario{config}, std::invalid_argument);

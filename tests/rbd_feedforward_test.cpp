@@ -10,12 +10,12 @@
 #include <stdexcept>
 #include <vector>
 
-#include "blocks/block.h"
 #include "blocks/constant_source.h"
-#include "blocks/context.h"
-#include "blocks/diagonal_inertia_model.h"
-#include "diagrams/diagram.h"
-#include "diagrams/diagram_builder.h"
+#include "blocks/framework/block.h"
+#include "blocks/framework/context.h"
+#include "blocks/framework/diagram.h"
+#include "blocks/framework/diagram_builder.h"
+#include "blocks/models/diagonal_inertia_model.h"
 
 namespace idlearn {
 namespace {

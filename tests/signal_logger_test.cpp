@@ -1,4 +1,4 @@
-#include "blocks/signal_logger.h"
+#include "blocks/framework/signal_logger.h"
 
 #include <gtest/gtest.h>
 
@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "blocks/block.h"
-#include "blocks/context.h"
-#include "diagrams/diagram.h"
-#include "diagrams/diagram_builder.h"
-#include "diagrams/simulator.h"
+#include "blocks/framework/block.h"
+#include "blocks/framework/context.h"
+#include "blocks/framework/diagram.h"
+#include "blocks/framework/diagram_builder.h"
+#include "blocks/framework/simulator.h"
 #include "tests/allocation_counter.h"
 
 namespace idlearn {
@@ -51,7 +51,7 @@ struct Rig {
   std::unique_ptr<Diagram> diagram;
 };
 
-/// Runs `ticks` ticks recording into `log` from a monitor.
+/// Runs `ticks` ticks recording into `log` from a monitor (ticks 0..`ticks`: the final one included).
 void RunInto(const Rig& rig, SignalLogger& log, int ticks) {
   Simulator simulator(*rig.diagram);
   simulator.AddMonitor([&log](const Context& context) { log.Record(context); });
@@ -65,19 +65,19 @@ TEST(SignalLoggerTest, RecordsTimeAndEverySignalPerTick) {
   log.AddSignal(rig.block->output("a"), "a");
   log.AddSignal(rig.block->output("b"), "b");
   RunInto(rig, log, 6);
-  ASSERT_EQ(log.rows(), 6);
+  ASSERT_EQ(log.rows(), 7);
   EXPECT_EQ(log.dropped(), 0);
   ASSERT_EQ(log.data().cols(), 4);
   EXPECT_EQ(log.ColumnOf("a"), 1);
   EXPECT_EQ(log.ColumnOf("b"), 3);
-  for (int k = 0; k < 6; ++k) {
+  for (int k = 0; k <= 6; ++k) {
     EXPECT_EQ(log.data()(k, 0), k * kDt);
     EXPECT_EQ(log.data()(k, 1), k);
     EXPECT_EQ(log.data()(k, 2), -k / 3.0);
     EXPECT_EQ(log.data()(k, 3), k * k + 0.5);
   }
   const auto a = log.Signal("a");
-  ASSERT_EQ(a.rows(), 6);
+  ASSERT_EQ(a.rows(), 7);
   ASSERT_EQ(a.cols(), 2);
   EXPECT_EQ(a(4, 0), 4.0);
   EXPECT_EQ(a(4, 1), -4.0 / 3.0);
@@ -92,9 +92,9 @@ TEST(SignalLoggerTest, RowsBeyondTheCapacityAreDroppedAndCounted) {
   Rig rig;
   SignalLogger log(5);
   log.AddSignal(rig.block->output("b"), "b");
-  RunInto(rig, log, 8);
+  RunInto(rig, log, 8);  // 9 records
   EXPECT_EQ(log.rows(), 5);
-  EXPECT_EQ(log.dropped(), 3);
+  EXPECT_EQ(log.dropped(), 4);
   EXPECT_EQ(log.data().rows(), 5);
   EXPECT_EQ(log.data()(4, 1), 16.5);  // the first rows are kept
 }
@@ -123,7 +123,7 @@ TEST(SignalLoggerTest, CsvHasAHeaderAndOneRowPerRecord) {
     }
     ++row;
   }
-  EXPECT_EQ(row, 4);
+  EXPECT_EQ(row, 5);  // ticks 0..4
 }
 
 TEST(SignalLoggerTest, EmptyLogHasOnlyTheHeader) {

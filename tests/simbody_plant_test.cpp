@@ -12,11 +12,11 @@
 #include <thread>
 #include <vector>
 
-#include "blocks/block.h"
-#include "blocks/context.h"
-#include "diagrams/diagram.h"
-#include "diagrams/diagram_builder.h"
-#include "diagrams/simulator.h"
+#include "blocks/framework/block.h"
+#include "blocks/framework/context.h"
+#include "blocks/framework/diagram.h"
+#include "blocks/framework/diagram_builder.h"
+#include "blocks/framework/simulator.h"
 #include "plants/planar_point_mass_plant.h"
 #include "tests/allocation_counter.h"
 

@@ -1,4 +1,4 @@
-#include "diagrams/simulator.h"
+#include "blocks/framework/simulator.h"
 
 #include <gtest/gtest.h>
 
@@ -11,13 +11,14 @@
 #include <thread>
 #include <vector>
 
-#include "blocks/block.h"
 #include "blocks/constant_source.h"
-#include "blocks/context.h"
-#include "diagrams/diagram.h"
-#include "diagrams/diagram_builder.h"
-#include "diagrams/planar_scenario.h"
-#include "diagrams/scenario_config.h"
+#include "blocks/framework/block.h"
+#include "blocks/framework/context.h"
+#include "blocks/framework/diagram.h"
+#include "blocks/framework/diagram_builder.h"
+#include "diagrams/planar/planar_config.h"
+#include "diagrams/planar/planar_scenario.h"
+#include "tests/error_message_assertions.h"
 
 namespace idlearn {
 namespace {
@@ -85,10 +86,11 @@ class ContinuousPlant final : public Block {
   ContinuousPlant() {
     u_ = DeclareInputPort("u", 1);
     DeclareContinuousState(Eigen::Vector2d(0.5, 0.25));
+    DeclareTimeDerivatives(&ContinuousPlant::CalcDerivatives);
     DeclareOutputPort(
         "x", 2, [](const BlockContext& c, VectorView out) { out = c.continuous_state(); }, DependsOn::Nothing());
   }
-  void CalcTimeDerivatives(const BlockContext& c, VectorView xdot) const override {
+  void CalcDerivatives(const BlockContext& c, VectorView xdot) const {
     const double u = c.input(u_)[0];
     xdot[0] = u;
     xdot[1] = -c.continuous_state()[1] + u;
@@ -189,7 +191,8 @@ TEST(SimulatorTest, ContinuousStateSeesTheInputsHeldOverEachTick) {
   simulator.AddMonitor([&](const Context& context) { seen.push_back(context.output(plant.output("x"))); });
   simulator.Initialize();
   for (int k = 0; k < kTicks; ++k) simulator.Step();
-  seen.push_back(simulator.context().continuous_state(plant));
+  ASSERT_EQ(seen.size(), static_cast<std::size_t>(kTicks + 1));  // ticks 0..kTicks, the final state included
+  EXPECT_EQ(seen.back(), Eigen::Vector2d(simulator.context().continuous_state(plant)));
 
   // Exact solutions with u held at Script(k) over [t_k, t_k+1).
   double x1 = 0.5, x2 = 0.25, max_error1 = 0.0, max_error2 = 0.0;
@@ -209,6 +212,57 @@ TEST(SimulatorTest, ContinuousStateSeesTheInputsHeldOverEachTick) {
   EXPECT_GT(std::abs(shifted - seen[kTicks][0]), 1e-3);
 }
 
+TEST(SimulatorTest, OutputsAfterAStepBelongToTheNewStateAndTheFinalSampleIsLogged) {
+  constexpr double kTick = 0.01;
+  DiagramBuilder builder;
+  auto& input = builder.Add<ScriptedInput>("input", kTick);
+  auto& plant = builder.Add<ContinuousPlant>("plant");
+  builder.Connect(input.output("u"), plant.input("u"));
+  const Diagram diagram = builder.Build();
+  Simulator simulator(diagram);
+  std::vector<double> times;
+  simulator.AddMonitor([&](const Context& context) { times.push_back(context.time_sec()); });
+  simulator.Initialize();
+  const Context& context = simulator.context();
+  EXPECT_TRUE(context.outputs_current());
+  EXPECT_EQ(context.output(input.output("u"))[0], ScriptedInput::Script(0));
+  for (int k = 1; k <= 5; ++k) {
+    simulator.Step();
+    // The outputs are those of the new tick's state, not of the tick before.
+    EXPECT_TRUE(context.outputs_current());
+    EXPECT_EQ(context.tick(), k);
+    EXPECT_EQ(context.output(input.output("u"))[0], ScriptedInput::Script(k)) << "tick " << k;
+    EXPECT_EQ(Eigen::Vector2d(context.output(plant.output("x"))), Eigen::Vector2d(context.continuous_state(plant)));
+  }
+  // 1 s at 0.01 s: 101 samples, t = 0 .. 1.00 s.
+  simulator.AdvanceTo(1.0);
+  ASSERT_EQ(times.size(), 101u);
+  for (std::size_t k = 0; k < times.size(); ++k) EXPECT_EQ(times[k], static_cast<double>(k) * kTick);
+}
+
+TEST(SimulatorTest, AContextChangedBetweenStepsIsEvaluatedAgainBeforeTheUpdates) {
+  DiagramBuilder builder;
+  auto& a = builder.Add<CopyOther>("a", 1.0);
+  auto& b = builder.Add<CopyOther>("b", 2.0);
+  builder.Connect(a.output("x"), b.input("other"));
+  builder.Connect(b.output("x"), a.input("other"));
+  const Diagram diagram = builder.Build();
+  Simulator simulator(diagram);
+  int evaluations = 0;
+  simulator.AddMonitor([&](const Context&) { ++evaluations; });
+  simulator.Initialize();
+  simulator.Step();
+  EXPECT_EQ(evaluations, 2);
+  EXPECT_EQ(simulator.context().output(a.output("x"))[0], 2.0);
+  // Set a's state by hand: the outputs are stale until the next step evaluates them, so b copies 7.
+  simulator.context().SetDiscreteState(a, a.x(), Eigen::VectorXd::Constant(1, 7.0));
+  EXPECT_FALSE(simulator.context().outputs_current());
+  simulator.Step();
+  EXPECT_EQ(evaluations, 4);  // the re-evaluation at tick 1 and the one at tick 2
+  EXPECT_EQ(simulator.context().discrete_state(b, b.x())[0], 7.0);
+  EXPECT_EQ(simulator.context().output(b.output("x"))[0], 7.0);
+}
+
 TEST(SimulatorTest, ThrowsWithoutATickPeriod) {
   DiagramBuilder builder;
   auto& input = builder.Add<ConstantSource>("input", Eigen::VectorXd::Constant(1, 2.0));
@@ -216,12 +270,7 @@ TEST(SimulatorTest, ThrowsWithoutATickPeriod) {
   builder.Connect(input.output("value"), plant.input("u"));
   const Diagram diagram = builder.Build();
   ASSERT_EQ(diagram.tick_period_sec(), 0.0);
-  try {
-    Simulator simulator(diagram);
-    ADD_FAILURE() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("tick_period_sec"), std::string::npos) << e.what();
-  }
+  EXPECT_THROWS_MESSAGE(Simulator simulator(diagram), std::invalid_argument, "tick_period_sec");
   SimulatorOptions options;
   options.tick_period_sec = -1.0;
   EXPECT_THROW({ Simulator refused(diagram, options); }, std::invalid_argument);
@@ -241,22 +290,18 @@ TEST(SimulatorTest, StepBeforeInitializeThrows) {
   EXPECT_THROW(simulator.Step(), std::logic_error);
 }
 
-TEST(SimulatorTest, ATickPeriodOtherThanTheDiagramsBaseTickIsRejectedOrHonoured) {
-  // A 10 ms block under a 5 ms simulator tick must still update every 10 ms (or be refused).
+TEST(SimulatorTest, ATickPeriodOtherThanTheDiagramsBaseTickIsRejected) {
+  // Update periods are counted in the diagram's base ticks: a 10 ms block under a 5 ms simulator tick
+  // would update every 5 ms, so such a simulator is refused, naming both periods.
   DiagramBuilder builder;
-  auto& counter = builder.Add<UpdateCounter>("counter", 0.01, 0.01);
+  builder.Add<UpdateCounter>("counter", 0.01, 0.01);
   const Diagram diagram = builder.Build();
   SimulatorOptions options;
   options.tick_period_sec = 0.005;
-  try {
-    Simulator simulator(diagram, options);
-    simulator.Initialize();
-    simulator.AdvanceTo(0.1);
-    EXPECT_EQ(simulator.context().discrete_state(counter, counter.state())[0], 10.0)
-        << "the 10 ms block updated at the simulator's 5 ms tick";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("tick"), std::string::npos) << e.what();
-  }
+  EXPECT_THROWS_MESSAGE(Simulator simulator(diagram, options), std::invalid_argument, "tick_period_sec", "0.005",
+                        "0.01");
+  options.tick_period_sec = 0.01;  // equal to the base tick: accepted
+  EXPECT_NO_THROW(Simulator simulator(diagram, options));
 }
 
 /// Per-tick torques and the final plant state of one run of the planar diagram (or the error it threw).
@@ -295,7 +340,7 @@ bool BitwiseEqual(const std::vector<double>& a, const std::vector<double>& b) {
 
 /// Runs seeds 1 and 2 of `config` one after the other, then `rounds` times in two threads at once on one
 /// Diagram, and checks that every parallel run reproduces its sequential run bit for bit.
-void ExpectParallelRunsMatchSequentialOnes(const ScenarioConfig& config, int ticks, int rounds) {
+void ExpectParallelRunsMatchSequentialOnes(const PlanarConfig& config, int ticks, int rounds) {
   const PlanarScenario scenario(config);
   const Trajectory sequential1 = RunPlanar(scenario, 1, ticks);
   const Trajectory sequential2 = RunPlanar(scenario, 2, ticks);
@@ -319,14 +364,14 @@ void ExpectParallelRunsMatchSequentialOnes(const ScenarioConfig& config, int tic
 }
 
 TEST(SimulatorTest, ParallelContextsOfOneDiagramMatchASequentialRun) {
-  ScenarioConfig config;  // the planar study, GP+CONST
+  PlanarConfig config;  // the planar study, GP+CONST
   config.noise_std = 1e-3;
   ExpectParallelRunsMatchSequentialOnes(config, 120, 1);  // past the GP's 50-point window
 }
 
 TEST(SimulatorTest, ParallelPlantIntegrationOnOneDiagramMatchesASequentialRun) {
   // The plant-dominated variant: most of each tick is the Simbody plant's integration.
-  ScenarioConfig config;
+  PlanarConfig config;
   config.variant = ControllerVariant::kNone;
   config.policy_kp = 25.0;  // feedback, so that the measurement noise (and its seed) reaches the torque
   config.policy_kd = 10.0;
@@ -335,7 +380,7 @@ TEST(SimulatorTest, ParallelPlantIntegrationOnOneDiagramMatchesASequentialRun) {
 }
 
 TEST(SimulatorTest, InterleavedContextsOfOneDiagramAreIndependent) {
-  ScenarioConfig config;
+  PlanarConfig config;
   const PlanarScenario scenario(config);
   const Diagram& diagram = scenario.diagram();
   constexpr int kTicks = 60;

@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "blocks/context.h"
-#include "diagrams/diagram.h"
-#include "diagrams/diagram_builder.h"
+#include "blocks/framework/context.h"
+#include "blocks/framework/diagram.h"
+#include "blocks/framework/diagram_builder.h"
 
 namespace idlearn {
 namespace {

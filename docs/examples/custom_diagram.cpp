@@ -6,17 +6,17 @@
 #include <memory>
 
 #include "blocks/adder.h"
-#include "blocks/block.h"
-#include "blocks/diagonal_inertia_model.h"
 #include "blocks/finite_difference_estimator.h"
+#include "blocks/framework/block.h"
+#include "blocks/framework/diagram_builder.h"
+#include "blocks/framework/signal_logger.h"
+#include "blocks/framework/simulator.h"
+#include "blocks/models/diagonal_inertia_model.h"
 #include "blocks/noise_injector.h"
 #include "blocks/offset_adapter.h"
 #include "blocks/rbd_feedforward.h"
-#include "blocks/signal_logger.h"
 #include "blocks/sinusoidal_trajectory.h"
 #include "blocks/tracking_policy.h"
-#include "diagrams/diagram_builder.h"
-#include "diagrams/simulator.h"
 #include "plants/planar_point_mass_plant.h"
 
 namespace {

@@ -3,7 +3,6 @@ file(GLOB IDLEARN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_
 foreach(source ${IDLEARN_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE idlearn_diagrams idlearn_plants idlearn_blocks idlearn_solvers
-                        benchmark::benchmark_main)
+  target_link_libraries(${name} PRIVATE idlearn::idlearn benchmark::benchmark_main)
   idlearn_executable(${name})
 endforeach()

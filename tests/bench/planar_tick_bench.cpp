@@ -9,15 +9,16 @@
 #include <chrono>
 #include <vector>
 
-#include "diagrams/planar_scenario.h"
-#include "diagrams/simulator.h"
+#include "blocks/framework/simulator.h"
+#include "diagrams/planar/planar_scenario.h"
+#include "solvers/percentiles.h"
 
 namespace {
 
 using idlearn::ControllerVariant;
 
 void BM_PlanarTick(benchmark::State& state) {
-  idlearn::ScenarioConfig config;
+  idlearn::PlanarConfig config;
   config.variant = static_cast<ControllerVariant>(state.range(0));
   config.noise_std = 1e-4;
   config.learning_rate = 0.5;
@@ -45,18 +46,17 @@ void BM_PlanarTick(benchmark::State& state) {
     }
   }
   // Tail of the per-tick wall time over this run's iterations (Google Benchmark reports means/medians).
-  std::sort(tick_us.begin(), tick_us.end());
-  if (!tick_us.empty()) {
-    state.counters["p50_us"] = tick_us[tick_us.size() / 2];
-    state.counters["p99_us"] = tick_us[static_cast<std::size_t>(0.99 * static_cast<double>(tick_us.size() - 1))];
-    state.counters["max_us"] = tick_us.back();
-  }
+  const idlearn::SampleSummary tick = idlearn::SummarizeSamples(tick_us);
+  state.counters["p50_us"] = tick.median;
+  state.counters["p99_us"] = tick.p99;
+  state.counters["p999_us"] = tick.p999;
+  state.counters["max_us"] = tick.max;
   state.SetLabel(idlearn::VariantName(config.variant));
 }
 BENCHMARK(BM_PlanarTick)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 void BM_PlanarRun(benchmark::State& state) {
-  idlearn::ScenarioConfig config;
+  idlearn::PlanarConfig config;
   config.variant = static_cast<ControllerVariant>(state.range(0));
   config.noise_std = 1e-4;
   for (auto _ : state) benchmark::DoNotOptimize(idlearn::PlanarScenario(config).Run().tracking_error_position);

@@ -1,0 +1,3 @@
+# Layer 2: the framework core (Block, ports, Context, DiagramBuilder, Diagram, Simulator, SignalLogger).
+idlearn_library(framework blocks/framework)
+target_link_libraries(idlearn_framework PUBLIC idlearn_solvers)

@@ -1,0 +1,131 @@
+// The idlearn command-line runner: run provided or user scenarios, list them, draw their diagrams.
+
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "diagrams/cli/embedded_scenarios.h"
+#include "diagrams/cli/scenario_document.h"
+#include "diagrams/cli/scenario_kind.h"
+#include "diagrams/config_error.h"
+
+namespace {
+
+using namespace idlearn;
+
+constexpr int kExitRuntimeError = 1;
+constexpr int kExitUsageError = 2;
+constexpr const char* kDefaultScenario = "planar_table1";
+
+/// Reads CONFIG (a provided scenario name or a YAML file path) and the overrides; `source` names it.
+ScenarioDocument LoadDocument(const std::string& config, const std::vector<std::string>& overrides,
+                              std::string& source) {
+  if (const EmbeddedScenario* embedded = FindEmbeddedScenario(config)) {
+    source = embedded->name;
+    return ReadScenarioDocument(embedded->yaml, source, overrides);
+  }
+  std::ifstream stream(config);
+  if (!stream) {
+    std::string names;
+    for (const auto& s : EmbeddedScenarios()) names += (names.empty() ? "" : ", ") + s.name;
+    throw ConfigError("'" + config + "' is neither a readable file nor a provided scenario (" + names + ")");
+  }
+  std::stringstream text;
+  text << stream.rdbuf();
+  source = config;
+  return ReadScenarioDocument(text.str(), source, overrides);
+}
+
+std::string DescribeAllKeys() {
+  std::string text =
+      "  name                                 label of the scenario in reports and of its output folder\n"
+      "  scenario                             scenario kind: ";
+  for (const ScenarioKind& kind : ScenarioKinds()) text += kind.name + (&kind == &ScenarioKinds().back() ? "" : ", ");
+  text += " (default " + ScenarioKinds().front().name +
+          ")\n"
+          "  threads                              worker threads, integer in [0, 256] (0 = all cores)\n"
+          "  sweep.<key>                          a list of values of any key below; every combination is one run,\n"
+          "                                       the first axis listed outermost\n";
+  for (const ScenarioKind& kind : ScenarioKinds())
+    text += "Keys of scenario: " + kind.name + "\n" + kind.describe_keys();
+  return text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "idlearn: online learning of inverse-dynamics modelling errors (offset adaptation + drifting GP).\n"
+      "Runs the provided scenario diagrams and user scenario files."};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Show help of every subcommand");
+
+  std::string config = kDefaultScenario;
+  std::vector<std::string> overrides;
+  RunOptions options;
+  CLI::App* run = app.add_subcommand("run", "Run a scenario or sweep; write DIR/summary.json and DIR/table.md");
+  run->add_option("config", config, "Provided scenario name (see `idlearn list`) or path of a YAML scenario file")
+      ->capture_default_str();
+  run->add_option("--set", overrides,
+                  "Override a key, key=value in YAML syntax (repeatable), e.g. "
+                  "--set gp.window_size=100 --set sweep.seed=[1,2]");
+  run->add_option("--out", options.out_dir, "Output directory (default: out/<scenario name>)");
+  run->add_option("--threads", options.threads, "Worker threads (default: the file's `threads`, else all cores)")
+      ->check(CLI::Range(0, 256));
+  run->add_flag("--quiet", options.quiet, "No progress line");
+  run->footer("Configuration keys (nested YAML maps, or dotted for --set):\n" + DescribeAllKeys());
+
+  CLI::App* list = app.add_subcommand("list", "Name the provided scenarios");
+  std::string dot_config = kDefaultScenario;
+  std::vector<std::string> dot_overrides;
+  CLI::App* dot = app.add_subcommand("dot", "Print a scenario's diagram (first run of its sweep) as Graphviz");
+  dot->add_option("config", dot_config, "Provided scenario name or YAML path")->capture_default_str();
+  dot->add_option("--set", dot_overrides, "Override a key, key=value");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitUsageError;
+  }
+  try {
+    if (*run) {
+      std::string source;
+      const ScenarioDocument document = LoadDocument(config, overrides, source);
+      return ScenarioKindOf(document, source).run(document, source, options);
+    }
+    if (*list) {
+      for (const EmbeddedScenario& s : EmbeddedScenarios()) {
+        std::string first_comment;
+        std::istringstream lines(s.yaml);
+        std::getline(lines, first_comment);
+        if (first_comment.rfind("# ", 0) == 0) first_comment = first_comment.substr(2);
+        std::cout << fmt::format("{:<16} {}\n", s.name, first_comment);
+      }
+      return 0;
+    }
+    if (*dot) {
+      std::string source;
+      const ScenarioDocument document = LoadDocument(dot_config, dot_overrides, source);
+      std::cout << ScenarioKindOf(document, source).dot(document, source);
+      return 0;
+    }
+  } catch (const ConfigError& e) {
+    std::cerr << "idlearn: error: " << e.what() << "\n";
+    return kExitUsageError;
+  } catch (const std::exception& e) {
+    std::cerr << "idlearn: error: " << e.what() << "\n";
+    return kExitRuntimeError;
+  }
+  return kExitUsageError;
+}

@@ -1,0 +1,156 @@
+#include "diagrams/cli/planar_report.h"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
+
+#include "diagrams/planar/planar_config_schema.h"
+
+namespace idlearn {
+namespace {
+
+/// The paper's Table I (position tracking error; noise level -> {no GP, GP}).
+const std::map<double, std::pair<double, double>> kPaperTableOne = {
+    {1e-2, {0.058, 0.058}}, {1e-3, {0.056, 0.037}}, {1e-4, {0.057, 0.018}}, {1e-5, {0.057, 0.018}}};
+
+struct Mean {
+  double sum = 0.0;
+  int count = 0;
+  void Add(double v) {
+    sum += v;
+    ++count;
+  }
+  double value() const { return count ? sum / count : std::nan(""); }
+};
+
+std::string Number(double v, int digits = 4) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : std::string("-");
+}
+
+}  // namespace
+
+std::string SummaryJson(const PlanarScenarioFile& file, const std::vector<PlanarRunResult>& results,
+                        double total_wall_seconds) {
+  nlohmann::ordered_json root;
+  root["scenario"] = file.name;
+  root["wall_seconds"] = total_wall_seconds;
+  nlohmann::ordered_json config;
+  for (const auto& [key, value] : PlanarConfigSchema().Flatten(file.base)) config[key] = value;
+  root["config"] = config;
+  nlohmann::ordered_json runs = nlohmann::ordered_json::array();
+  for (const PlanarRunResult& r : results) {
+    nlohmann::ordered_json run;
+    run["variant"] = VariantName(r.config.variant);
+    run["learning_rate"] = r.config.learning_rate;
+    run["noise_std"] = r.config.noise_std;
+    run["seed"] = r.config.seed;
+    run["tracking_error_position"] = r.tracking_error_position;
+    run["tracking_error_acceleration"] = r.tracking_error_acceleration;
+    run["max_abs_position_error"] = r.max_abs_position_error;
+    run["mean_abs_offset"] = r.mean_abs_offset;
+    run["mean_abs_gp_feedforward"] = r.mean_abs_gp_feedforward;
+    run["rejected_samples"] = r.rejected_samples;
+    run["jitter_recoveries"] = r.jitter_recoveries;
+    run["accepted_hyperparameter_updates"] = r.accepted_hyperparameter_updates;
+    run["rejected_hyperparameter_updates"] = r.rejected_hyperparameter_updates;
+    run["ticks"] = r.ticks;
+    run["integrator_steps"] = r.integrator_steps;
+    run["tick_median_us"] = r.tick_median_us;
+    run["tick_p99_us"] = r.tick_p99_us;
+    run["tick_max_us"] = r.tick_max_us;
+    run["wall_seconds"] = r.wall_seconds;
+    runs.push_back(run);
+  }
+  root["runs"] = runs;
+  return root.dump(2) + "\n";
+}
+
+std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<PlanarRunResult>& results) {
+  std::string out = fmt::format("# {}\n\n", file.name);
+  std::set<double> noises, rates;
+  std::map<std::pair<double, int>, Mean> error, offset;  // (noise, variant) -> mean over rates and seeds
+  std::map<std::pair<double, int>, Mean> error_by_rate, offset_by_rate;  // (rate, variant), noise <= 1e-3
+  for (const PlanarRunResult& r : results) {
+    const int v = static_cast<int>(r.config.variant);
+    noises.insert(r.config.noise_std);
+    rates.insert(r.config.learning_rate);
+    error[{r.config.noise_std, v}].Add(r.tracking_error_position);
+    offset[{r.config.noise_std, v}].Add(r.mean_abs_offset);
+    if (r.config.noise_std <= 1e-3 * (1 + 1e-9)) {
+      error_by_rate[{r.config.learning_rate, v}].Add(r.tracking_error_position);
+      offset_by_rate[{r.config.learning_rate, v}].Add(r.mean_abs_offset);
+    }
+  }
+  const int kConst = static_cast<int>(ControllerVariant::kConst);
+  const int kGp = static_cast<int>(ControllerVariant::kGpConst);
+
+  out += "## Table I: position tracking error [m], mean over learning rates and seeds\n\n";
+  out += "| noise level | CONST (ours) | GP+CONST (ours) | ratio GP/CONST | paper: no GP | paper: GP | paper ratio |\n";
+  out += "|---|---|---|---|---|---|---|\n";
+  for (auto it = noises.rbegin(); it != noises.rend(); ++it) {
+    const double noise = *it;
+    const double c = error[{noise, kConst}].value();
+    const double g = error[{noise, kGp}].value();
+    std::string paper_c = "-", paper_g = "-", paper_ratio = "-";
+    for (const auto& [level, values] : kPaperTableOne) {
+      if (std::abs(level - noise) <= 1e-9 * level) {
+        paper_c = Number(values.first, 3);
+        paper_g = Number(values.second, 3);
+        paper_ratio = Number(values.second / values.first, 2);
+      }
+    }
+    out += fmt::format("| {:g} | {} | {} | {} | {} | {} | {} |\n", noise, Number(c), Number(g), Number(g / c, 3),
+                       paper_c, paper_g, paper_ratio);
+  }
+
+  out += "\n## Fig. 2 data: per learning rate, mean over noise levels <= 1e-3 and seeds\n\n";
+  out +=
+      "| learning rate | error CONST [m] | error GP+CONST [m] | mean abs w CONST [N] | mean abs w GP+CONST [N] | drop "
+      "of mean abs w |\n";
+  out += "|---|---|---|---|---|---|\n";
+  for (double rate : rates) {
+    const double wc = offset_by_rate[{rate, kConst}].value();
+    const double wg = offset_by_rate[{rate, kGp}].value();
+    out += fmt::format("| {:g} | {} | {} | {} | {} | {} |\n", rate, Number(error_by_rate[{rate, kConst}].value()),
+                       Number(error_by_rate[{rate, kGp}].value()), Number(wc), Number(wg),
+                       std::isfinite(wc) && std::isfinite(wg) ? fmt::format("{:.1f}%", 100.0 * (1.0 - wg / wc)) : "-");
+  }
+
+  // Mean |w| per learning rate at each noise level (the Fig. 2 claim, level by level).
+  std::map<std::pair<double, double>, std::array<Mean, 3>> offset_by_rate_noise;
+  for (const PlanarRunResult& r : results) {
+    offset_by_rate_noise[{r.config.learning_rate, r.config.noise_std}][static_cast<int>(r.config.variant)].Add(
+        r.mean_abs_offset);
+  }
+  out += "\n## Mean abs w [N] per learning rate and noise level: CONST / GP+CONST (drop)\n\n| learning rate |";
+  for (auto it = noises.rbegin(); it != noises.rend(); ++it) out += fmt::format(" noise {:g} |", *it);
+  out += "\n|---|";
+  for (std::size_t i = 0; i < noises.size(); ++i) out += "---|";
+  out += "\n";
+  for (double rate : rates) {
+    out += fmt::format("| {:g} |", rate);
+    for (auto it = noises.rbegin(); it != noises.rend(); ++it) {
+      const auto& cell = offset_by_rate_noise[{rate, *it}];
+      const double wc = cell[kConst].value();
+      const double wg = cell[kGp].value();
+      out +=
+          fmt::format(" {} / {} ({}) |", Number(wc, 3), Number(wg, 3),
+                      std::isfinite(wc) && std::isfinite(wg) ? fmt::format("{:.1f}%", 100.0 * (1.0 - wg / wc)) : "-");
+    }
+    out += "\n";
+  }
+
+  out += "\n## Mean abs w [N] per noise level\n\n| noise level | CONST | GP+CONST |\n|---|---|---|\n";
+  for (auto it = noises.rbegin(); it != noises.rend(); ++it) {
+    out += fmt::format("| {:g} | {} | {} |\n", *it, Number(offset[{*it, kConst}].value()),
+                       Number(offset[{*it, kGp}].value()));
+  }
+  return out;
+}
+
+}  // namespace idlearn

@@ -1,0 +1,30 @@
+#pragma once
+/// @file
+/// The keys and values of a scenario file and its `--set` overrides, read from YAML before any schema.
+
+#include <string>
+#include <vector>
+
+namespace idlearn {
+
+/// One leaf of a scenario file: a dotted key and its scalar value(s) as text.
+struct ScenarioEntry {
+  std::string key;                  ///< nested maps joined with '.', e.g. "gp.window_size"
+  std::vector<std::string> values;  ///< one value for a scalar; the items of a list
+  bool is_list = false;             ///< written as a YAML sequence
+  std::string source;               ///< the file name, or "--set" for an override
+};
+
+/// A scenario file's entries in file order, then the overrides in command-line order.
+struct ScenarioDocument {
+  std::vector<ScenarioEntry> entries;
+};
+
+/// Parses `yaml_text` (a map of nested maps whose leaves are scalars or lists of scalars) named `source`
+/// in messages, then each override "key=value" (value in YAML syntax, e.g. sweep.seed=[1,2]). Throws
+/// ConfigError for text that is not YAML, a top level that is not a map, a leaf of another shape, or an
+/// override without '='.
+ScenarioDocument ReadScenarioDocument(const std::string& yaml_text, const std::string& source,
+                                      const std::vector<std::string>& overrides = {});
+
+}  // namespace idlearn

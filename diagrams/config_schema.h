@@ -1,0 +1,153 @@
+#pragma once
+/// @file
+/// The keys of a scenario kind's configuration: how each is read from text, checked, written and described.
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "diagrams/config_error.h"
+#include "diagrams/config_values.h"
+
+namespace idlearn {
+
+/// One configuration key of a `Config` struct.
+template <class Config>
+struct ConfigKey {
+  std::string key;      ///< dotted name, e.g. "gp.window_size"
+  std::string allowed;  ///< printed range or list of values
+  std::string meaning;  ///< one line for --help, with the unit
+  /// Parses `text` (a YAML plain scalar) into the config; throws ConfigError prefixed by `where`.
+  std::function<void(Config&, const std::string& text, const std::string& where)> set;
+  /// The current value as text that `set` reads back to the same value.
+  std::function<std::string(const Config&)> get;
+};
+
+/// The key schema of one scenario kind (each provided scenario declares its own beside its config struct).
+/// Keys are declared once, in order; `Set` parses and range-checks one value; `Validate` runs the checks
+/// that involve several keys. Text in, text out: no file format is assumed here.
+template <class Config>
+class ConfigSchema {
+ public:
+  /// A number in `range`; `field` returns the member it sets.
+  ConfigSchema& Real(std::string key, ConfigRange range, std::string meaning, std::function<double&(Config&)> field) {
+    const std::string allowed = range.ToString();
+    return Add({std::move(key), allowed, std::move(meaning),
+                [=](Config& c, const std::string& text, const std::string& where) {
+                  const double value = ReadReal(text, where);
+                  if (!range.Contains(value)) {
+                    throw ConfigError(where + ": value " + FormatConfigReal(value) + " is outside the allowed range " +
+                                      allowed);
+                  }
+                  field(c) = value;
+                },
+                [=](const Config& c) {
+                  Config copy = c;
+                  return FormatConfigReal(field(copy));
+                }});
+  }
+  /// An integer in [min, max].
+  ConfigSchema& Integer(std::string key, std::int64_t min, std::int64_t max, std::string meaning,
+                        std::function<void(Config&, std::int64_t)> set,
+                        std::function<std::int64_t(const Config&)> get) {
+    const std::string allowed = "integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+    return Add({std::move(key), allowed, std::move(meaning),
+                [=](Config& c, const std::string& text, const std::string& where) {
+                  const double value = ReadReal(text, where);
+                  if (value != std::floor(value) || value < static_cast<double>(min) ||
+                      value > static_cast<double>(max)) {
+                    throw ConfigError(where + ": value " + FormatConfigReal(value) + " is not an " + allowed);
+                  }
+                  set(c, static_cast<std::int64_t>(value));
+                },
+                [=](const Config& c) { return std::to_string(get(c)); }});
+  }
+  /// true or false.
+  ConfigSchema& Boolean(std::string key, std::string meaning, std::function<bool&(Config&)> field) {
+    return Add({std::move(key), "true or false", std::move(meaning),
+                [=](Config& c, const std::string& text, const std::string& where) {
+                  bool value = false;
+                  if (!ParseConfigBool(text, value)) {
+                    throw ConfigError(where + ": expected true or false, got '" + text + "'");
+                  }
+                  field(c) = value;
+                },
+                [=](const Config& c) {
+                  Config copy = c;
+                  return std::string(field(copy) ? "true" : "false");
+                }});
+  }
+  /// One of the names in `allowed`; `set` throws std::invalid_argument for any other name.
+  ConfigSchema& Choice(std::string key, std::string allowed, std::string meaning,
+                       std::function<void(Config&, const std::string&)> set,
+                       std::function<std::string(const Config&)> get) {
+    return Add({std::move(key), allowed, std::move(meaning),
+                [=](Config& c, const std::string& text, const std::string& where) {
+                  try {
+                    set(c, text);
+                  } catch (const std::invalid_argument&) {
+                    throw ConfigError(where + ": value '" + text + "' is not one of " + allowed);
+                  }
+                },
+                std::move(get)});
+  }
+  /// Adds the check of values that involve several keys; it throws ConfigError naming them, prefixed by
+  /// the source it is given.
+  ConfigSchema& CrossCheck(std::function<void(const Config&, const std::string& source)> check) {
+    cross_checks_.push_back(std::move(check));
+    return *this;
+  }
+
+  const std::vector<ConfigKey<Config>>& keys() const { return keys_; }
+  /// The key called `key`, or nullptr.
+  const ConfigKey<Config>* Find(const std::string& key) const {
+    for (const auto& k : keys_) {
+      if (k.key == key) return &k;
+    }
+    return nullptr;
+  }
+  /// The names of all keys, in declaration order.
+  std::vector<std::string> KeyNames() const {
+    std::vector<std::string> names;
+    for (const auto& k : keys_) names.push_back(k.key);
+    return names;
+  }
+  /// Runs every cross-key check on `config`.
+  void Validate(const Config& config, const std::string& source) const {
+    for (const auto& check : cross_checks_) check(config, source);
+  }
+  /// (key, value) of every key of `config`, values as text that reads back to the same config.
+  std::vector<std::pair<std::string, std::string>> Flatten(const Config& config) const {
+    std::vector<std::pair<std::string, std::string>> values;
+    for (const auto& k : keys_) values.emplace_back(k.key, k.get(config));
+    return values;
+  }
+  /// One line per key: name, meaning, allowed values and the default taken from `defaults`.
+  std::string Describe(const Config& defaults) const {
+    std::string out;
+    for (const auto& k : keys_) {
+      out += "  " + k.key + std::string(k.key.size() < 37 ? 37 - k.key.size() : 1, ' ') + k.meaning + "; " + k.allowed +
+             ", default " + k.get(defaults) + "\n";
+    }
+    return out;
+  }
+
+ private:
+  static double ReadReal(const std::string& text, const std::string& where) {
+    double value = 0.0;
+    if (!ParseConfigReal(text, value)) throw ConfigError(where + ": expected a number, got '" + text + "'");
+    return value;
+  }
+  ConfigSchema& Add(ConfigKey<Config> key) {
+    keys_.push_back(std::move(key));
+    return *this;
+  }
+
+  std::vector<ConfigKey<Config>> keys_;
+  std::vector<std::function<void(const Config&, const std::string&)>> cross_checks_;
+};
+
+}  // namespace idlearn

@@ -1,0 +1,33 @@
+#pragma once
+/// @file
+/// What one run of the planar study measured.
+
+#include <cstdint>
+#include <string>
+
+#include "diagrams/planar/planar_config.h"
+
+namespace idlearn {
+
+/// What one run measured.
+struct PlanarRunResult {
+  PlanarConfig config;
+  double tracking_error_position = 0.0;      ///< mean over ticks and joints of |q_ref - q| [m] (true q)
+  double tracking_error_acceleration = 0.0;  ///< mean of |qdd_desired - qdd_actual| as measured [m/s^2]
+  double mean_abs_offset = 0.0;              ///< mean |w| [N]
+  double mean_abs_gp_feedforward = 0.0;      ///< mean |Psi| [N]
+  double max_abs_position_error = 0.0;       ///< max |q_ref - q| [m]
+  std::int64_t rejected_samples = 0;         ///< non-finite measurements rejected by the learners
+  std::int64_t jitter_recoveries = 0;        ///< GP fits that needed diagonal jitter
+  std::int64_t accepted_hyperparameter_updates = 0;
+  std::int64_t rejected_hyperparameter_updates = 0;
+  std::int64_t ticks = 0;
+  double wall_seconds = 0.0;    ///< wall time of the whole run (build, simulate, metrics)
+  double tick_median_us = 0.0;  ///< median wall time of one Simulator::Step [us]
+  double tick_p99_us = 0.0;
+  double tick_max_us = 0.0;
+  std::int64_t integrator_steps = 0;
+  std::string csv_log;  ///< the per-tick log if config.log_csv
+};
+
+}  // namespace idlearn

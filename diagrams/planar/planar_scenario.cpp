@@ -1,0 +1,148 @@
+#include "diagrams/planar/planar_scenario.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "blocks/adder.h"
+#include "blocks/framework/diagram_builder.h"
+#include "blocks/framework/signal_logger.h"
+#include "blocks/framework/simulator.h"
+#include "blocks/models/diagonal_inertia_model.h"
+#include "blocks/rbd_feedforward.h"
+#include "blocks/tracking_policy.h"
+#include "solvers/percentiles.h"
+
+namespace idlearn {
+namespace {
+constexpr int kJoints = 2;
+}
+
+PlanarScenario::PlanarScenario(const PlanarConfig& config) : config_(config) {
+  const double dt = config.control_period_sec;
+  DiagramBuilder builder;
+  auto& trajectory = builder.Add<SinusoidalTrajectory>("reference", SinusoidalTrajectory::PlanarFigureEight());
+  auto& plant = builder.Add<PlanarPointMassPlant>("plant", config.plant);
+  auto& noise = builder.Add<NoiseInjector>("position_noise", NoiseInjector::GaussianNoise(kJoints, config.noise_std));
+  auto& estimator = builder.Add<FiniteDifferenceEstimator>("finite_difference", kJoints, dt);
+  auto& policy = builder.Add<TrackingPolicy>("policy", kJoints, config.policy_kp, config.policy_kd);
+  auto model = std::make_shared<DiagonalInertiaModel>(Eigen::VectorXd::Constant(kJoints, config.model_mass_kg));
+  auto& feedforward = builder.Add<RbdFeedforward>("rbd_feedforward", model);
+  const bool use_offset = config.variant != ControllerVariant::kNone;
+  const bool use_gp = config.variant == ControllerVariant::kGpConst;
+  auto& torque = builder.Add<Adder>("torque", 1 + (use_offset ? 1 : 0) + (use_gp ? 1 : 0), kJoints);
+
+  builder.Connect(plant.output("q"), noise.input("signal"));
+  builder.Connect(noise.output("corrupted"), estimator.input("q"));
+  builder.Connect(trajectory.output("q_ref"), policy.input("q_ref"));
+  builder.Connect(trajectory.output("qdot_ref"), policy.input("qdot_ref"));
+  builder.Connect(trajectory.output("qdd_ref"), policy.input("qdd_ref"));
+  builder.Connect(noise.output("corrupted"), policy.input("q"));
+  builder.Connect(estimator.output("qdot"), policy.input("qdot"));
+  builder.Connect(noise.output("corrupted"), feedforward.input("q"));
+  builder.Connect(estimator.output("qdot"), feedforward.input("qdot"));
+  builder.Connect(policy.output("qdd_desired"), feedforward.input("qdd_desired"));
+  builder.Connect(feedforward.output("tau_rbd"), torque.input("u0"));
+  int term = 1;
+  if (use_offset) {
+    auto& offset = builder.Add<OffsetAdapter>("offset", kJoints, config.learning_rate, config.offset_smoothing, dt);
+    builder.Connect(policy.output("qdd_desired"), offset.input("qdd_desired"));
+    builder.Connect(estimator.output("qdd_actual"), offset.input("qdd_actual"));
+    builder.Connect(offset.output("w"), torque.input("u" + std::to_string(term++)));
+    offset_ = &offset;
+  }
+  if (use_gp) {
+    auto& gp = builder.Add<GaussianProcessErrorModel>("gp", model, config.gp, dt);
+    builder.Connect(noise.output("corrupted"), gp.input("q"));
+    builder.Connect(estimator.output("qdot"), gp.input("qdot"));
+    builder.Connect(policy.output("qdd_desired"), gp.input("qdd_desired"));
+    builder.Connect(estimator.output("qdd_actual"), gp.input("qdd_actual"));
+    builder.Connect(torque.output("sum"), gp.input("tau"));
+    builder.Connect(gp.output("psi"), torque.input("u" + std::to_string(term++)));
+    gp_ = &gp;
+  }
+  builder.Connect(torque.output("sum"), plant.input("tau"));
+
+  trajectory_ = &trajectory;
+  plant_ = &plant;
+  estimator_ = &estimator;
+  torque_ = torque.output("sum");
+  desired_acceleration_ = policy.output("qdd_desired");
+  actual_acceleration_ = estimator.output("qdd_actual");
+  diagram_ = std::make_unique<Diagram>(builder.Build());
+}
+
+void PlanarScenario::SetInitialConditions(Context& context) const {
+  Eigen::VectorXd q(kJoints), qdot(kJoints), qdd(kJoints);
+  trajectory_->Evaluate(0.0, q, qdot, qdd);
+  plant_->SetState(context, q, qdot);
+  estimator_->SetInitialMotion(context, q, qdot, qdd);
+  context.SetRandomSeed(static_cast<std::uint64_t>(config_.seed));
+}
+
+PlanarRunResult PlanarScenario::Run() const {
+  const auto start = std::chrono::steady_clock::now();
+  SimulatorOptions options;
+  options.integrator = config_.integrator;
+  Simulator simulator(*diagram_, options);
+  SetInitialConditions(simulator.context());
+  const auto ticks = static_cast<std::int64_t>(std::llround(config_.duration_sec / config_.control_period_sec));
+
+  // Rows 0..ticks: every control tick, and the state the last command led to.
+  SignalLogger log(static_cast<int>(ticks) + 1);
+  log.AddSignal(trajectory_->output("q_ref"), "q_ref");
+  log.AddSignal(plant_->output("q"), "q");
+  log.AddSignal(plant_->output("qdot"), "qdot");
+  log.AddSignal(desired_acceleration_, "qdd_desired");
+  log.AddSignal(actual_acceleration_, "qdd_actual");
+  log.AddSignal(torque_, "tau");
+  if (offset_) log.AddSignal(offset_->output("w"), "w");
+  if (gp_) log.AddSignal(gp_->output("psi"), "psi");
+  simulator.AddMonitor([&log](const Context& context) { log.Record(context); });
+  simulator.Initialize();
+
+  std::vector<double> tick_us(static_cast<std::size_t>(ticks));
+  for (std::int64_t k = 0; k < ticks; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    simulator.Step();
+    tick_us[k] = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  PlanarRunResult result;
+  result.config = config_;
+  result.ticks = ticks;
+  // The metrics average over the control ticks 0..ticks-1 (the final row is the state after them).
+  const auto position_error = (log.Signal("q_ref").topRows(ticks) - log.Signal("q").topRows(ticks)).cwiseAbs();
+  result.tracking_error_position = position_error.mean();
+  result.max_abs_position_error = position_error.maxCoeff();
+  // qdd_actual at tick k is the acceleration of tick k-1: pair it with the desired value of tick k-1.
+  const auto desired = log.Signal("qdd_desired").topRows(ticks);
+  const auto actual = log.Signal("qdd_actual").topRows(ticks);
+  if (ticks > 1) {
+    result.tracking_error_acceleration = (desired.topRows(ticks - 1) - actual.bottomRows(ticks - 1)).cwiseAbs().mean();
+  }
+  if (offset_) {
+    result.mean_abs_offset = log.Signal("w").topRows(ticks).cwiseAbs().mean();
+    result.rejected_samples += offset_->RejectedSamples(simulator.context());
+  }
+  if (gp_) {
+    const Context& context = simulator.context();
+    result.mean_abs_gp_feedforward = log.Signal("psi").topRows(ticks).cwiseAbs().mean();
+    result.rejected_samples += gp_->RejectedSamples(context);
+    result.jitter_recoveries = gp_->JitterRecoveries(context);
+    result.accepted_hyperparameter_updates = gp_->AcceptedUpdates(context);
+    result.rejected_hyperparameter_updates = gp_->RejectedUpdates(context);
+  }
+  result.integrator_steps = simulator.integrator_statistics().steps;
+  if (config_.log_csv) result.csv_log = log.ToCsv();
+
+  const SampleSummary tick = SummarizeSamples(tick_us);
+  result.tick_median_us = tick.median;
+  result.tick_p99_us = tick.p99;
+  result.tick_max_us = tick.max;
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace idlearn

@@ -1,0 +1,26 @@
+# Run by ctest (docs.outside_project): install the build tree at IDLEARN_BUILD_DIR into a fresh prefix,
+# build PROJECT_DIR against it with nothing but CMAKE_PREFIX_PATH, run the program and check its output.
+file(REMOVE_RECURSE ${WORK_DIR})
+set(prefix ${WORK_DIR}/prefix)
+function(run_step what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${code}):\n${out}\n${err}")
+  endif()
+  set(step_output "${out}" PARENT_SCOPE)
+endfunction()
+run_step("install" ${CMAKE_COMMAND} --install ${IDLEARN_BUILD_DIR} --prefix ${prefix})
+foreach(installed include/idlearn/idlearn.h lib/cmake/idlearn/idlearnConfig.cmake
+        lib/cmake/idlearn/idlearnConfigVersion.cmake bin/idlearn share/idlearn/scenarios/planar_table1.yaml)
+  if(NOT EXISTS ${prefix}/${installed})
+    message(FATAL_ERROR "install did not write ${installed}")
+  endif()
+endforeach()
+run_step("configure" ${CMAKE_COMMAND} -S ${PROJECT_DIR} -B ${WORK_DIR}/build -G ${CMAKE_GENERATOR}
+         -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DCMAKE_PREFIX_PATH=${prefix})
+run_step("build" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+run_step("run" ${WORK_DIR}/build/low_pass_example)
+message(STATUS "outside project printed:\n${step_output}")
+if(NOT step_output MATCHES "low-pass filter: OK")
+  message(FATAL_ERROR "the outside project's program did not report success:\n${step_output}")
+endif()

@@ -1,0 +1,179 @@
+// End-to-end tests of the `idlearn` command-line program (diagrams/idlearn_main.cpp), run as a child process.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "diagrams/cli/embedded_scenarios.h"
+
+namespace idlearn {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream stream(path);
+  std::stringstream text;
+  text << stream.rdbuf();
+  return text.str();
+}
+
+/// Output of one invocation of the program.
+struct Invocation {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+/// A fresh scratch directory, removed with everything in it at the end of the test.
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    binary_ = fs::path(IDLEARN_BINARY_DIR) / "bin" / "idlearn";
+    ASSERT_TRUE(fs::exists(binary_)) << binary_ << " is not built (make idlearn)";
+    static int counter = 0;
+    scratch_ = fs::temp_directory_path() /
+               ("idlearn_cli_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    fs::remove_all(scratch_);
+    fs::create_directories(scratch_);
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(scratch_, ignored);
+  }
+
+  /// Runs the program with `arguments` (each passed as one shell word) from the scratch directory.
+  Invocation Invoke(const std::vector<std::string>& arguments) {
+    std::string command = "cd '" + scratch_.string() + "' && '" + binary_.string() + "'";
+    for (const std::string& argument : arguments) command += " '" + argument + "'";
+    const fs::path out = scratch_ / "stdout.txt", err = scratch_ / "stderr.txt";
+    command += " >'" + out.string() + "' 2>'" + err.string() + "'";
+    const int status = std::system(command.c_str());
+    Invocation result;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = ReadFile(out);
+    result.err = ReadFile(err);
+    fs::remove(out);
+    fs::remove(err);
+    return result;
+  }
+
+  /// Names of the entries of `directory`.
+  static std::set<std::string> Entries(const fs::path& directory) {
+    std::set<std::string> names;
+    for (const auto& entry : fs::directory_iterator(directory)) names.insert(entry.path().filename().string());
+    return names;
+  }
+
+  fs::path binary_;
+  fs::path scratch_;
+};
+
+TEST_F(CliTest, OutOfRangeOverrideIsAUsageErrorAndWritesNothing) {
+  const fs::path out = scratch_ / "out";
+  fs::create_directories(out);
+  const Invocation r = Invoke({"run", "planar_table1", "--set", "gp.window_size=1", "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("gp.window_size"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("[2, 1000]"), std::string::npos) << r.err;
+  EXPECT_TRUE(Entries(out).empty());
+  // Without --out, the default directory (out/<scenario>) is not created either.
+  const Invocation default_out = Invoke({"run", "planar_table1", "--set", "gp.window_size=1"});
+  EXPECT_EQ(default_out.exit_code, 2) << default_out.err;
+  EXPECT_EQ(Entries(scratch_), (std::set<std::string>{"out"}));
+  EXPECT_TRUE(Entries(out).empty());
+}
+
+TEST_F(CliTest, UnknownKeyIsAUsageErrorListingTheValidKeys) {
+  const Invocation r = Invoke({"run", "planar_table1", "--set", "nosuchkey=1", "--out", (scratch_ / "out").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("nosuchkey"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("gp.window_size"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("sweep.<key>"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(scratch_ / "out"));
+}
+
+TEST_F(CliTest, UnknownScenarioIsAUsageErrorNamingTheProvidedOnes) {
+  const Invocation r = Invoke({"run", "no_such_scenario"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("no_such_scenario"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("planar_table1"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, MissingSubcommandIsAUsageError) {
+  EXPECT_EQ(Invoke({}).exit_code, 2);
+  EXPECT_EQ(Invoke({"frobnicate"}).exit_code, 2);
+  EXPECT_EQ(Invoke({"run", "--threads", "-3"}).exit_code, 2);
+}
+
+TEST_F(CliTest, ListNamesEveryProvidedScenario) {
+  const Invocation r = Invoke({"list"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_FALSE(EmbeddedScenarios().empty());
+  for (const EmbeddedScenario& s : EmbeddedScenarios()) EXPECT_NE(r.out.find(s.name), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("planar_table1"), std::string::npos) << r.out;
+}
+
+TEST_F(CliTest, DotPrintsTheDiagram) {
+  const Invocation r = Invoke({"dot", "planar_table1"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("digraph", 0), 0u) << r.out;
+  for (const char* block : {"plant", "finite_difference", "policy", "rbd_feedforward", "torque"}) {
+    EXPECT_NE(r.out.find(block), std::string::npos) << block;
+  }
+  const Invocation bad = Invoke({"dot", "planar_table1", "--set", "gp.kappa=0"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("gp.kappa"), std::string::npos) << bad.err;
+}
+
+TEST_F(CliTest, TinyRunWritesASummaryWithEveryRun) {
+  const fs::path out = scratch_ / "tiny";
+  const Invocation r =
+      Invoke({"run", "planar_table1", "--set", "sweep.learning_rate=[0.5]", "--set", "sweep.noise_std=[1e-4]", "--set",
+              "sweep.seed=[1]", "--set", "duration_sec=0.5", "--threads", "1", "--quiet", "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Only the two reports (written atomically: no temporary files left behind).
+  EXPECT_EQ(Entries(out), (std::set<std::string>{"summary.json", "table.md"}));
+  nlohmann::json summary;
+  ASSERT_NO_THROW(summary = nlohmann::json::parse(ReadFile(out / "summary.json")));
+  EXPECT_EQ(summary.at("scenario"), "planar_table1");
+  const nlohmann::json& runs = summary.at("runs");
+  ASSERT_TRUE(runs.is_array());
+  ASSERT_EQ(runs.size(), 2u);  // the file's sweep.variant: CONST and GP+CONST
+  std::set<std::string> variants;
+  for (const nlohmann::json& run : runs) {
+    for (const char* field : {"variant", "learning_rate", "noise_std", "seed", "tracking_error_position",
+                              "mean_abs_offset", "mean_abs_gp_feedforward", "rejected_samples", "wall_seconds"}) {
+      EXPECT_TRUE(run.contains(field)) << field << " missing in " << run.dump();
+    }
+    variants.insert(run.at("variant").get<std::string>());
+    EXPECT_EQ(run.at("learning_rate").get<double>(), 0.5);
+    EXPECT_EQ(run.at("noise_std").get<double>(), 1e-4);
+    EXPECT_EQ(run.at("seed").get<int>(), 1);
+    EXPECT_EQ(run.at("ticks").get<int>(), 50);  // 0.5 s at 100 Hz
+    const double error = run.at("tracking_error_position").get<double>();
+    EXPECT_TRUE(std::isfinite(error) && error >= 0.0) << error;
+    EXPECT_GT(run.at("mean_abs_offset").get<double>(), 0.0);  // both variants adapt w
+    EXPECT_EQ(run.at("rejected_samples").get<int>(), 0);
+    EXPECT_GT(run.at("wall_seconds").get<double>(), 0.0);
+    if (run.at("variant") == "CONST") {
+      EXPECT_EQ(run.at("mean_abs_gp_feedforward").get<double>(), 0.0);
+    }
+  }
+  EXPECT_EQ(variants, (std::set<std::string>{"CONST", "GP+CONST"}));
+  // The report's configuration shows the override.
+  EXPECT_EQ(summary.at("config").at("duration_sec"), "0.5");
+  EXPECT_NE(r.out.find("planar_table1"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace idlearn
