@@ -3,6 +3,7 @@
 #include <arkode/arkode_erkstep.h>
 
 #include <algorithm>
+#include <memory>
 #include <utility>
 
 #include "solvers/sundials_support.h"
@@ -24,12 +25,44 @@ constexpr sundials_support::PackageFunctions kErkStepFunctions = {
     /*evolve=*/&ERKStepEvolve,
     /*evolve_normal_task=*/ARK_NORMAL,
 };
-}  // namespace
 
-struct ArkodeExplicitIntegrator::Impl : sundials_support::IntegratorBase {
-  double step_hint_sec = 0.0;  // 0: no estimate yet, ARKODE chooses the first step
-  bool restarted = true;
+// The ERKStep method: creation and configuration, and the initial step of each interval.
+class ErkStepImpl final : public sundials_support::IntegratorBase {
+ public:
+  ErkStepImpl(int size, OdeRightHandSide rhs, const IntegratorSettings& settings) {
+    sundials_support::RequireValidArguments("ArkodeExplicitIntegrator", size, rhs);
+    CreateContextAndState(kMethod, kErkStepFunctions, size, std::move(rhs));
+    AdoptMemory(ERKStepCreate(&RightHandSide, 0.0, state(), context()), "ERKStepCreate");
+    Check(ERKStepSetErrHandlerFn(memory(), &ErrorHandler, callback_data()), "ERKStepSetErrHandlerFn");
+    Check(ERKStepSetUserData(memory(), callback_data()), "ERKStepSetUserData");
+    Check(ERKStepSetTableNum(memory(), ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
+    Check(ERKStepSStolerances(memory(), settings.relative_tolerance, settings.absolute_tolerance),
+          "ERKStepSStolerances");
+    Check(ERKStepSetMaxNumSteps(memory(), settings.max_steps_per_interval), "ERKStepSetMaxNumSteps");
+    WarmUp();
+  }
 
+  void Reset(double t0_sec, const double* x0) override {
+    Restart(t0_sec, x0);
+    restarted_ = true;
+  }
+
+  void IntegrateTo(double t_final_sec, double* x) override {
+    BeginInterval(t_final_sec);
+    if (restarted_) {
+      const double interval_sec = t_final_sec - time_sec();
+      const double hint_sec = step_hint_sec_ > 0.0 ? std::min(step_hint_sec_, interval_sec) : 0.0;
+      Check(ERKStepSetInitStep(memory(), hint_sec), "ERKStepSetInitStep");
+    }
+    EvolveTo(t_final_sec, x);
+    restarted_ = false;
+    sunrealtype next_step_sec = 0.0;
+    if (ERKStepGetCurrentStep(memory(), &next_step_sec) == ARK_SUCCESS && next_step_sec > 0.0) {
+      step_hint_sec_ = next_step_sec;
+    }
+  }
+
+ private:
   // ERKStep allocates its stage vectors and interpolation data lazily, in the first ERKStepEvolve() after
   // creation; one step of x' = 0 does it here so that Reset() and IntegrateTo() never allocate.
   void WarmUp() {
@@ -41,49 +74,13 @@ struct ArkodeExplicitIntegrator::Impl : sundials_support::IntegratorBase {
     Check(ERKStepSetInitStep(memory(), 0.0), "ERKStepSetInitStep");
     EndWarmUp();
   }
+
+  double step_hint_sec_ = 0.0;  // 0: no estimate yet, ARKODE chooses the first step
+  bool restarted_ = true;
 };
+}  // namespace
 
 ArkodeExplicitIntegrator::ArkodeExplicitIntegrator(int size, OdeRightHandSide rhs, const IntegratorSettings& settings)
-    : impl_(std::make_unique<Impl>()) {
-  sundials_support::RequireValidArguments("ArkodeExplicitIntegrator", size, rhs);
-  Impl& impl = *impl_;
-  impl.CreateContextAndState(kMethod, kErkStepFunctions, size, std::move(rhs));
-  impl.AdoptMemory(ERKStepCreate(&Impl::RightHandSide, 0.0, impl.state(), impl.context()), "ERKStepCreate");
-  impl.Check(ERKStepSetErrHandlerFn(impl.memory(), &Impl::ErrorHandler, impl.callback_data()),
-             "ERKStepSetErrHandlerFn");
-  impl.Check(ERKStepSetUserData(impl.memory(), impl.callback_data()), "ERKStepSetUserData");
-  impl.Check(ERKStepSetTableNum(impl.memory(), ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
-  impl.Check(ERKStepSStolerances(impl.memory(), settings.relative_tolerance, settings.absolute_tolerance),
-             "ERKStepSStolerances");
-  impl.Check(ERKStepSetMaxNumSteps(impl.memory(), settings.max_steps_per_interval), "ERKStepSetMaxNumSteps");
-  impl.WarmUp();
-}
-
-ArkodeExplicitIntegrator::~ArkodeExplicitIntegrator() = default;
-
-void ArkodeExplicitIntegrator::Reset(double t0_sec, const double* x0) {
-  impl_->Restart(t0_sec, x0);
-  impl_->restarted = true;
-}
-
-void ArkodeExplicitIntegrator::IntegrateTo(double t_final_sec, double* x) {
-  Impl& impl = *impl_;
-  impl.BeginInterval(t_final_sec);
-  if (impl.restarted) {
-    const double interval_sec = t_final_sec - impl.time_sec();
-    const double hint_sec = impl.step_hint_sec > 0.0 ? std::min(impl.step_hint_sec, interval_sec) : 0.0;
-    impl.Check(ERKStepSetInitStep(impl.memory(), hint_sec), "ERKStepSetInitStep");
-  }
-  impl.EvolveTo(t_final_sec, x);
-  impl.restarted = false;
-  sunrealtype next_step_sec = 0.0;
-  if (ERKStepGetCurrentStep(impl.memory(), &next_step_sec) == ARK_SUCCESS && next_step_sec > 0.0) {
-    impl.step_hint_sec = next_step_sec;
-  }
-}
-
-int ArkodeExplicitIntegrator::size() const { return impl_->size(); }
-
-IntegratorStatistics ArkodeExplicitIntegrator::statistics() const { return impl_->Statistics(); }
+    : SundialsIntegrator(std::make_unique<ErkStepImpl>(size, std::move(rhs), settings)) {}
 
 }  // namespace idlearn

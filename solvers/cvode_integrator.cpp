@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -28,21 +29,62 @@ constexpr sundials_support::PackageFunctions kCvodeFunctions = {
     /*evolve=*/&CVode,
     /*evolve_normal_task=*/CV_NORMAL,
 };
-}  // namespace
 
-struct CvodeIntegrator::Impl : sundials_support::IntegratorBase {
-  N_Vector error_weights = nullptr;  // BDF: scratch of the difference-quotient Jacobian
-  SUNMatrix jacobian = nullptr;
-  SUNLinearSolver linear_solver = nullptr;
-  SUNNonlinearSolver nonlinear_solver = nullptr;
+// The CVODE method (Adams or BDF) with its solvers; Reset() and IntegrateTo() are IntegratorBase's.
+class CvodeImpl final : public sundials_support::IntegratorBase {
+ public:
+  CvodeImpl(int size, OdeRightHandSide rhs, const IntegratorSettings& settings) {
+    sundials_support::RequireValidArguments("CvodeIntegrator", size, rhs);
+    if (settings.kind != IntegratorKind::kCvodeAdams && settings.kind != IntegratorKind::kCvodeBdf) {
+      throw std::invalid_argument("CvodeIntegrator: settings.kind = \"" + IntegratorKindName(settings.kind) +
+                                  "\" is not a CVODE method; allowed are \"cvode_adams\", \"cvode_bdf\"");
+    }
+    try {
+      Configure(size, std::move(rhs), settings);
+    } catch (...) {
+      FreeMemoryAndSolvers();  // the destructor does not run
+      throw;
+    }
+  }
 
-  ~Impl() {
+  ~CvodeImpl() override { FreeMemoryAndSolvers(); }
+
+ private:
+  void Configure(int size, OdeRightHandSide rhs, const IntegratorSettings& settings) {
+    const bool bdf = settings.kind == IntegratorKind::kCvodeBdf;
+    CreateContextAndState(bdf ? "CVODE BDF (Newton, dense)" : "CVODE Adams (fixed point)", kCvodeFunctions, size,
+                          std::move(rhs));
+    AdoptMemory(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, context()), "CVodeCreate");
+    Check(CVodeSetErrHandlerFn(memory(), &ErrorHandler, callback_data()), "CVodeSetErrHandlerFn");
+    Check(CVodeInit(memory(), &RightHandSide, 0.0, state()), "CVodeInit");
+    Check(CVodeSetUserData(memory(), callback_data()), "CVodeSetUserData");
+    Check(CVodeSStolerances(memory(), settings.relative_tolerance, settings.absolute_tolerance), "CVodeSStolerances");
+    Check(CVodeSetMaxNumSteps(memory(), settings.max_steps_per_interval), "CVodeSetMaxNumSteps");
+    if (bdf) {
+      // Newton iteration is CVODE's default nonlinear solver; the Jacobian is a difference quotient.
+      jacobian_ = RequireCreated(SUNDenseMatrix(size, size, context()), "SUNDenseMatrix");
+      linear_solver_ = RequireCreated(SUNLinSol_Dense(state(), jacobian_, context()), "SUNLinSol_Dense");
+      Check(CVodeSetLinearSolver(memory(), linear_solver_, jacobian_), "CVodeSetLinearSolver");
+      error_weights_ = RequireCreated(N_VClone(state()), "N_VClone");
+      Check(CVodeSetJacFn(memory(), &DifferenceQuotientJacobian), "CVodeSetJacFn");
+    } else {
+      nonlinear_solver_ = RequireCreated(SUNNonlinSol_FixedPoint(state(), 0, context()), "SUNNonlinSol_FixedPoint");
+      Check(CVodeSetNonlinearSolver(memory(), nonlinear_solver_), "CVodeSetNonlinearSolver");
+    }
+    WarmUp();
+  }
+
+  void FreeMemoryAndSolvers() {
     // CVodeFree detaches the solvers; they are freed afterwards.
     FreeMemory();
-    if (nonlinear_solver != nullptr) SUNNonlinSolFree(nonlinear_solver);
-    if (linear_solver != nullptr) SUNLinSolFree(linear_solver);
-    if (jacobian != nullptr) SUNMatDestroy(jacobian);
-    if (error_weights != nullptr) N_VDestroy(error_weights);
+    if (nonlinear_solver_ != nullptr) SUNNonlinSolFree(nonlinear_solver_);
+    if (linear_solver_ != nullptr) SUNLinSolFree(linear_solver_);
+    if (jacobian_ != nullptr) SUNMatDestroy(jacobian_);
+    if (error_weights_ != nullptr) N_VDestroy(error_weights_);
+    nonlinear_solver_ = nullptr;
+    linear_solver_ = nullptr;
+    jacobian_ = nullptr;
+    error_weights_ = nullptr;
   }
 
   // Dense difference-quotient Jacobian with CVODE's own increments (CVODE's built-in one allocates a
@@ -50,14 +92,14 @@ struct CvodeIntegrator::Impl : sundials_support::IntegratorBase {
   // inc_j = max(sqrt(uround) |y_j|, min_inc / ewt_j), min_inc = 1000 |h| uround N ||f||_wrms (1 if f = 0).
   static int DifferenceQuotientJacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian, void* user_data,
                                         N_Vector tmp1, N_Vector /*tmp2*/, N_Vector /*tmp3*/) {
-    auto* self = static_cast<Impl*>(static_cast<IntegratorBase*>(user_data));
+    auto* self = static_cast<CvodeImpl*>(static_cast<IntegratorBase*>(user_data));
     const int n = self->size();
     double* y_data = N_VGetArrayPointer(y);
     const double* f_data = N_VGetArrayPointer(fy);
     const double* f_perturbed = N_VGetArrayPointer(tmp1);
-    int flag = CVodeGetErrWeights(self->memory(), self->error_weights);
+    int flag = CVodeGetErrWeights(self->memory(), self->error_weights_);
     if (flag != CV_SUCCESS) return -1;
-    const double* weights = N_VGetArrayPointer(self->error_weights);
+    const double* weights = N_VGetArrayPointer(self->error_weights_);
     sunrealtype h = 0.0;
     CVodeGetCurrentStep(self->memory(), &h);
     double sum_squares = 0.0;
@@ -88,53 +130,15 @@ struct CvodeIntegrator::Impl : sundials_support::IntegratorBase {
     Check(CVode(memory(), 1.0, state(), &t_reached, CV_NORMAL), "CVode (warm-up)");
     EndWarmUp();
   }
+
+  N_Vector error_weights_ = nullptr;  // BDF: scratch of the difference-quotient Jacobian
+  SUNMatrix jacobian_ = nullptr;
+  SUNLinearSolver linear_solver_ = nullptr;
+  SUNNonlinearSolver nonlinear_solver_ = nullptr;
 };
+}  // namespace
 
 CvodeIntegrator::CvodeIntegrator(int size, OdeRightHandSide rhs, const IntegratorSettings& settings)
-    : impl_(std::make_unique<Impl>()) {
-  sundials_support::RequireValidArguments("CvodeIntegrator", size, rhs);
-  if (settings.kind != IntegratorKind::kCvodeAdams && settings.kind != IntegratorKind::kCvodeBdf) {
-    throw std::invalid_argument("CvodeIntegrator: settings.kind = \"" + IntegratorKindName(settings.kind) +
-                                "\" is not a CVODE method; allowed are \"cvode_adams\", \"cvode_bdf\"");
-  }
-  Impl& impl = *impl_;
-  const bool bdf = settings.kind == IntegratorKind::kCvodeBdf;
-  impl.CreateContextAndState(bdf ? "CVODE BDF (Newton, dense)" : "CVODE Adams (fixed point)", kCvodeFunctions, size,
-                             std::move(rhs));
-  impl.AdoptMemory(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, impl.context()), "CVodeCreate");
-  impl.Check(CVodeSetErrHandlerFn(impl.memory(), &Impl::ErrorHandler, impl.callback_data()), "CVodeSetErrHandlerFn");
-  impl.Check(CVodeInit(impl.memory(), &Impl::RightHandSide, 0.0, impl.state()), "CVodeInit");
-  impl.Check(CVodeSetUserData(impl.memory(), impl.callback_data()), "CVodeSetUserData");
-  impl.Check(CVodeSStolerances(impl.memory(), settings.relative_tolerance, settings.absolute_tolerance),
-             "CVodeSStolerances");
-  impl.Check(CVodeSetMaxNumSteps(impl.memory(), settings.max_steps_per_interval), "CVodeSetMaxNumSteps");
-  if (bdf) {
-    // Newton iteration is CVODE's default nonlinear solver; the Jacobian is a difference quotient.
-    impl.jacobian = impl.RequireCreated(SUNDenseMatrix(size, size, impl.context()), "SUNDenseMatrix");
-    impl.linear_solver =
-        impl.RequireCreated(SUNLinSol_Dense(impl.state(), impl.jacobian, impl.context()), "SUNLinSol_Dense");
-    impl.Check(CVodeSetLinearSolver(impl.memory(), impl.linear_solver, impl.jacobian), "CVodeSetLinearSolver");
-    impl.error_weights = impl.RequireCreated(N_VClone(impl.state()), "N_VClone");
-    impl.Check(CVodeSetJacFn(impl.memory(), &Impl::DifferenceQuotientJacobian), "CVodeSetJacFn");
-  } else {
-    impl.nonlinear_solver =
-        impl.RequireCreated(SUNNonlinSol_FixedPoint(impl.state(), 0, impl.context()), "SUNNonlinSol_FixedPoint");
-    impl.Check(CVodeSetNonlinearSolver(impl.memory(), impl.nonlinear_solver), "CVodeSetNonlinearSolver");
-  }
-  impl.WarmUp();
-}
-
-CvodeIntegrator::~CvodeIntegrator() = default;
-
-void CvodeIntegrator::Reset(double t0_sec, const double* x0) { impl_->Restart(t0_sec, x0); }
-
-void CvodeIntegrator::IntegrateTo(double t_final_sec, double* x) {
-  impl_->BeginInterval(t_final_sec);
-  impl_->EvolveTo(t_final_sec, x);
-}
-
-int CvodeIntegrator::size() const { return impl_->size(); }
-
-IntegratorStatistics CvodeIntegrator::statistics() const { return impl_->Statistics(); }
+    : SundialsIntegrator(std::make_unique<CvodeImpl>(size, std::move(rhs), settings)) {}
 
 }  // namespace idlearn

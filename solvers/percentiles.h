@@ -6,13 +6,10 @@
 
 namespace idlearn {
 
-/// Median, tail percentiles and maximum of a set of samples (all 0 for no samples).
+/// Median, 95th, 99th and 99.9th percentiles and maximum of a set of samples, in the samples' unit
+/// (all 0 for no samples).
 struct SampleSummary {
-  double median = 0.0;
-  double p95 = 0.0;
-  double p99 = 0.0;
-  double p999 = 0.0;
-  double max = 0.0;
+  double median = 0.0, p95 = 0.0, p99 = 0.0, p999 = 0.0, max = 0.0;
 };
 
 /// The sample of rank floor(p * n) (clamped to the last) of `sorted` (ascending, non-empty), p in [0, 1].

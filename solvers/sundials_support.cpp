@@ -50,6 +50,13 @@ IntegratorBase::~IntegratorBase() {
   if (context_ != nullptr) SUNContext_Free(&context_);
 }
 
+void IntegratorBase::Reset(double t0_sec, const double* x0) { Restart(t0_sec, x0); }
+
+void IntegratorBase::IntegrateTo(double t_final_sec, double* x) {
+  BeginInterval(t_final_sec);
+  EvolveTo(t_final_sec, x);
+}
+
 void IntegratorBase::CreateContextAndState(const char* method, const PackageFunctions& package, int size,
                                            OdeRightHandSide rhs) {
   method_ = method;

@@ -35,10 +35,11 @@ void RequireValidArguments(const char* class_name, int size, const OdeRightHandS
 
 /// What the integrator wrappers share: the SUNContext, the serial state vector, the package memory, the
 /// user's right-hand side with its trampoline, SUNDIALS' error messages, the failure reports of the current
-/// interval, the current time and the cumulative statistics. A wrapper's Impl derives from it, creates the
-/// package memory and configures it; an Impl that attaches further SUNDIALS objects (solvers, matrices) calls
-/// FreeMemory() in its destructor before freeing them. Restart(), BeginInterval() and EvolveTo() do not allocate
-/// unless they throw.
+/// interval, the current time and the cumulative statistics. SundialsIntegrator owns one and forwards to it.
+/// A wrapper's Impl derives from it, creates the package memory and configures it in its constructor; an Impl
+/// that attaches further SUNDIALS objects (solvers, matrices) calls FreeMemory() before freeing them, in its
+/// destructor and if its constructor throws. Restart(), BeginInterval(), EvolveTo(), Reset() and IntegrateTo()
+/// do not allocate unless they throw.
 class IntegratorBase {
  public:
   /// Capacity of the stored messages, including the terminating '\0'.
@@ -46,9 +47,14 @@ class IntegratorBase {
 
   IntegratorBase() = default;
   /// Frees the package memory, the state vector and the context, in this order.
-  ~IntegratorBase();
+  virtual ~IntegratorBase();
   IntegratorBase(const IntegratorBase&) = delete;
   IntegratorBase& operator=(const IntegratorBase&) = delete;
+
+  /// SundialsIntegrator::Reset(): Restart(); an Impl with state of its own extends it.
+  virtual void Reset(double t0_sec, const double* x0);
+  /// SundialsIntegrator::IntegrateTo(): BeginInterval(), then EvolveTo(); an Impl may extend it.
+  virtual void IntegrateTo(double t_final_sec, double* x);
 
   /// Names the method `method` (a string literal, the prefix of every error message), keeps `package` and `rhs`,
   /// and creates the context and a zero state vector of `size` states. Throws std::runtime_error on failure.

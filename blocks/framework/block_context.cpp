@@ -17,10 +17,7 @@ ConstVectorView BlockContext::input(InputPort port) const {
 ConstVectorView BlockContext::discrete_state(DiscreteStateIndex index) const {
   context_->block(block_index_).CheckDiscreteStateIndex(index);
   const BlockLayout& bl = context_->layout().blocks[block_index_];
-  const int begin = bl.discrete_offsets[index.value];
-  const int end = index.value + 1 < static_cast<int>(bl.discrete_offsets.size()) ? bl.discrete_offsets[index.value + 1]
-                                                                                 : bl.discrete_begin + bl.discrete_size;
-  return ConstVectorView(context_->discrete() + begin, end - begin);
+  return ConstVectorView(context_->discrete() + bl.discrete_offsets[index.value], bl.discrete_group_size(index.value));
 }
 
 ConstVectorView BlockContext::continuous_state() const {
@@ -41,10 +38,7 @@ BlockWorkspace* BlockContext::raw_workspace() const { return context_->workspace
 VectorView DiscreteValues::get(DiscreteStateIndex index) {
   context_->block(block_index_).CheckDiscreteStateIndex(index);
   const BlockLayout& bl = context_->layout().blocks[block_index_];
-  const int begin = bl.discrete_offsets[index.value];
-  const int end = index.value + 1 < static_cast<int>(bl.discrete_offsets.size()) ? bl.discrete_offsets[index.value + 1]
-                                                                                 : bl.discrete_begin + bl.discrete_size;
-  return VectorView(context_->next_discrete() + begin, end - begin);
+  return VectorView(context_->next_discrete() + bl.discrete_offsets[index.value], bl.discrete_group_size(index.value));
 }
 
 }  // namespace idlearn

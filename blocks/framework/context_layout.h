@@ -15,6 +15,13 @@ struct BlockLayout {
   int discrete_size = 0;              ///< number of discrete values of this block
   int continuous_begin = 0;           ///< first continuous state variable of this block
   int continuous_size = 0;            ///< number of continuous state variables of this block
+
+  /// Size of discrete-state group `group` (a valid index) in the discrete array.
+  int discrete_group_size(int group) const {
+    const int end = group + 1 < static_cast<int>(discrete_offsets.size()) ? discrete_offsets[group + 1]
+                                                                          : discrete_begin + discrete_size;
+    return end - discrete_offsets[group];
+  }
 };
 
 /// Sizes and per-block offsets of all run-time storage of a diagram.

@@ -135,6 +135,18 @@ TEST_F(CliTest, DotPrintsTheDiagram) {
   EXPECT_NE(bad.err.find("gp.kappa"), std::string::npos) << bad.err;
 }
 
+TEST_F(CliTest, RedirectedProgressIsOneLinePerTenPercentWithoutCarriageReturns) {
+  const Invocation r =
+      Invoke({"run", "planar_single", "--set", "duration_sec=0.2", "--set", "sweep.seed=[1,2,3,4,5,6,7,8,9,10,11,12]",
+              "--threads", "2", "--out", (scratch_ / "progress").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
+  std::size_t lines = 0;
+  for (std::size_t at = r.err.find("runs done"); at != std::string::npos; at = r.err.find("runs done", at + 1)) ++lines;
+  EXPECT_EQ(lines, 10u) << r.err;  // 12 runs: one line at each new tenth
+  EXPECT_NE(r.err.find("[12/12] runs done (100%)\n"), std::string::npos) << r.err;
+}
+
 TEST_F(CliTest, TinyRunWritesASummaryWithEveryRun) {
   const fs::path out = scratch_ / "tiny";
   const Invocation r =
