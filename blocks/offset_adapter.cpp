@@ -1,22 +1,50 @@
 #include "blocks/offset_adapter.h"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "blocks/framework/context.h"
 
 namespace idlearn {
+namespace {
+
+/// Scratch of the inertia-weighted step: M_hat e = tau(q, 0, e) - tau(q, 0, 0).
+struct WeightedStepWorkspace final : BlockWorkspace {
+  explicit WeightedStepWorkspace(int n)
+      : zero(Eigen::VectorXd::Zero(n)), error(n), torque_with_error(n), torque_at_rest(n), step(n) {}
+  Eigen::VectorXd zero, error, torque_with_error, torque_at_rest, step;
+  std::unique_ptr<BlockWorkspace> model;
+};
+
+}  // namespace
+
+OffsetAdapter::OffsetAdapter(std::shared_ptr<const InverseDynamicsModel> step_model, double learning_rate,
+                             double smoothing, double period_sec)
+    : num_joints_(step_model ? step_model->num_joints() : 0),
+      learning_rate_(learning_rate),
+      smoothing_(smoothing),
+      step_model_(std::move(step_model)) {
+  if (!step_model_) throw std::invalid_argument("OffsetAdapter: the step model must not be null");
+  DeclarePortsAndState(period_sec);
+}
 
 OffsetAdapter::OffsetAdapter(int num_joints, double learning_rate, double smoothing, double period_sec)
     : num_joints_(num_joints), learning_rate_(learning_rate), smoothing_(smoothing) {
+  DeclarePortsAndState(period_sec);
+}
+
+void OffsetAdapter::DeclarePortsAndState(double period_sec) {
+  const int num_joints = num_joints_;
   if (num_joints < 1) throw std::invalid_argument("OffsetAdapter: num_joints must be >= 1");
-  if (!(learning_rate >= 0.0) || !std::isfinite(learning_rate)) {
+  if (!(learning_rate_ >= 0.0) || !std::isfinite(learning_rate_)) {
     throw std::invalid_argument("OffsetAdapter: learning_rate must be finite and >= 0, got " +
-                                std::to_string(learning_rate));
+                                std::to_string(learning_rate_));
   }
-  if (!(smoothing > 0.0 && smoothing <= 1.0)) {
-    throw std::invalid_argument("OffsetAdapter: smoothing must be in (0, 1], got " + std::to_string(smoothing));
+  if (!(smoothing_ > 0.0 && smoothing_ <= 1.0)) {
+    throw std::invalid_argument("OffsetAdapter: smoothing must be in (0, 1], got " + std::to_string(smoothing_));
   }
   qdd_desired_ = DeclareInputPort("qdd_desired", num_joints);
   qdd_actual_ = DeclareInputPort("qdd_actual", num_joints);
@@ -26,7 +54,18 @@ OffsetAdapter::OffsetAdapter(int num_joints, double learning_rate, double smooth
   previous_qdd_desired_ = DeclareDiscreteState("previous_qdd_desired", Eigen::VectorXd::Zero(num_joints));
   has_previous_ = DeclareDiscreteState("has_previous_tick", Eigen::VectorXd::Zero(1));
   rejected_samples_ = DeclareDiscreteState("rejected_samples", Eigen::VectorXd::Zero(1));
+  if (step_model_) {
+    q_ = DeclareInputPort("q", num_joints);
+    previous_q_ = DeclareDiscreteState("previous_q", Eigen::VectorXd::Zero(num_joints));
+  }
   DeclarePeriodicUpdate(period_sec, &OffsetAdapter::Update);
+}
+
+std::unique_ptr<BlockWorkspace> OffsetAdapter::MakeWorkspace() const {
+  if (!step_model_) return nullptr;
+  auto workspace = std::make_unique<WeightedStepWorkspace>(num_joints_);
+  workspace->model = step_model_->MakeWorkspace();
+  return workspace;
 }
 
 bool OffsetAdapter::Advance(const BlockContext& context, double* raw, double* applied) const {
@@ -35,12 +74,23 @@ bool OffsetAdapter::Advance(const BlockContext& context, double* raw, double* ap
   const auto qdd_actual = context.input(qdd_actual_);
   const auto qdd_desired = context.discrete_state(previous_qdd_desired_);
   const bool learn = context.discrete_state(has_previous_)[0] != 0.0;  // a previous tick to learn from
-  const bool finite = qdd_actual.allFinite() && qdd_desired.allFinite();
+  bool finite = qdd_actual.allFinite() && qdd_desired.allFinite();
+  const double* step = nullptr;  // the weighted step M_hat e, if any
+  if (step_model_ && learn && finite) {
+    auto& ws = context.workspace<WeightedStepWorkspace>();
+    const auto q = context.discrete_state(previous_q_);
+    ws.error = qdd_desired - qdd_actual;
+    step_model_->CalcTorque(q, ws.zero, ws.error, ws.torque_with_error, ws.model.get());
+    step_model_->CalcTorque(q, ws.zero, ws.zero, ws.torque_at_rest, ws.model.get());
+    ws.step = ws.torque_with_error - ws.torque_at_rest;
+    finite = q.allFinite() && ws.step.allFinite();
+    step = ws.step.data();
+  }
   for (int i = 0; i < num_joints_; ++i) {
     double r = raw_before[i];
     double w = applied_before[i];
     if (learn && finite) {
-      r += learning_rate_ * (qdd_desired[i] - qdd_actual[i]);
+      r += learning_rate_ * (step != nullptr ? step[i] : qdd_desired[i] - qdd_actual[i]);
       w = (1.0 - smoothing_) * w + smoothing_ * r;
     }
     if (raw != nullptr) raw[i] = r;
@@ -57,6 +107,7 @@ void OffsetAdapter::Update(const BlockContext& context, DiscreteValues& next) co
   if (!Advance(context, next.get(raw_offset_).data(), next.get(offset_).data())) next.get(rejected_samples_)[0] += 1.0;
   next.get(has_previous_)[0] = 1.0;
   next.get(previous_qdd_desired_) = context.input(qdd_desired_);
+  if (step_model_) next.get(previous_q_) = context.input(q_);
 }
 
 std::int64_t OffsetAdapter::RejectedSamples(const Context& context) const {

@@ -3,8 +3,10 @@
 /// The adaptive torque offset w of the CONST controller (the paper's eq. 8).
 
 #include <Eigen/Core>
+#include <memory>
 
 #include "blocks/framework/block.h"
+#include "blocks/models/inverse_dynamics_model.h"
 
 namespace idlearn {
 
@@ -15,11 +17,26 @@ namespace idlearn {
 /// finite-difference estimator) and qdd_d[k-1] the desired acceleration of that tick (held in the state).
 /// Output "w" [N or N m] feeds through from "qdd_actual" only. A tick whose accelerations are not finite
 /// leaves r and w unchanged and is counted in RejectedSamples().
+///
+/// Inertia-weighted step (an option beyond the paper): with a step model, the raw step is
+///   r[k] = r[k-1] + eta * M_hat(q[k-1]) (qdd_d[k-1] - qdd_a[k-1]),
+/// M_hat the model's mass matrix at the previous tick's measured position (input "q"), computed as
+/// tau(q, 0, e) - tau(q, 0, 0). The paper's step (eq. 8) is the gradient of eq. 7, whose loop gain per tick
+/// is eta M^-1: it diverges where eta exceeds twice a joint's effective inertia (eta = 0.2 on a link of
+/// 0.01 kg m^2). Weighted by M_hat it is a Newton step with loop gain eta M^-1 M_hat, about eta on every
+/// joint, stable for 0 < eta < 2 while M_hat is within a factor 2 of M. eta is then dimensionless.
 class OffsetAdapter final : public Block {
  public:
-  /// `learning_rate` eta >= 0 [torque per unit acceleration], `smoothing` beta in (0, 1].
-  /// Throws std::invalid_argument naming the parameter and its range.
+  /// The paper's step. `learning_rate` eta >= 0 [torque per unit acceleration], `smoothing` beta in
+  /// (0, 1]. Throws std::invalid_argument naming the parameter and its range.
   OffsetAdapter(int num_joints, double learning_rate, double smoothing, double period_sec);
+  /// The inertia-weighted step with `step_model`'s M_hat (not null; its joint count is the block's), eta
+  /// >= 0 dimensionless; adds the input "q". Throws std::invalid_argument as above or for a null model.
+  OffsetAdapter(std::shared_ptr<const InverseDynamicsModel> step_model, double learning_rate, double smoothing,
+                double period_sec);
+
+  /// Scratch of the inertia-weighted step (none for the paper's step).
+  std::unique_ptr<BlockWorkspace> MakeWorkspace() const override;
 
   /// Number of ticks whose measurement was rejected as non-finite.
   std::int64_t RejectedSamples(const Context& context) const;
@@ -28,8 +45,11 @@ class OffsetAdapter final : public Block {
 
   double learning_rate() const { return learning_rate_; }
   double smoothing() const { return smoothing_; }
+  /// Whether the step is weighted by a model's mass matrix.
+  bool inertia_weighted() const { return static_cast<bool>(step_model_); }
 
  private:
+  void DeclarePortsAndState(double period_sec);
   void CalcOffset(const BlockContext& context, VectorView out) const;
   void Update(const BlockContext& context, DiscreteValues& next) const;
   /// Writes this tick's raw (if not null) and applied offsets; returns false if the measurement is rejected.
@@ -38,8 +58,11 @@ class OffsetAdapter final : public Block {
   int num_joints_;
   double learning_rate_;
   double smoothing_;
+  std::shared_ptr<const InverseDynamicsModel> step_model_;  // null: the paper's step
   InputPort qdd_desired_;
   InputPort qdd_actual_;
+  InputPort q_;                    // inertia-weighted step only
+  DiscreteStateIndex previous_q_;  // inertia-weighted step only
   DiscreteStateIndex raw_offset_;
   DiscreteStateIndex offset_;
   DiscreteStateIndex previous_qdd_desired_;

@@ -2,6 +2,7 @@
 /// @file
 /// The keys of a scenario kind's configuration: how each is read from text, checked, written and described.
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -17,13 +18,25 @@ namespace idlearn {
 /// One configuration key of a `Config` struct.
 template <class Config>
 struct ConfigKey {
+  using Setter = std::function<void(Config&, const std::string& text, const std::string& where)>;
+  using Getter = std::function<std::string(const Config&)>;
+  ConfigKey(std::string key_name, std::string allowed_values, std::string key_meaning, Setter setter, Getter getter)
+      : key(std::move(key_name)),
+        allowed(std::move(allowed_values)),
+        meaning(std::move(key_meaning)),
+        set(std::move(setter)),
+        get(std::move(getter)) {}
+
   std::string key;      ///< dotted name, e.g. "gp.window_size"
   std::string allowed;  ///< printed range or list of values
   std::string meaning;  ///< one line for --help, with the unit
   /// Parses `text` (a YAML plain scalar) into the config; throws ConfigError prefixed by `where`.
-  std::function<void(Config&, const std::string& text, const std::string& where)> set;
-  /// The current value as text that `set` reads back to the same value.
-  std::function<std::string(const Config&)> get;
+  Setter set;
+  /// The current value as text that `set` reads back to the same value ("[a, b, c]" for a list key).
+  Getter get;
+  /// For a key whose value is a list of exactly `list_size` numbers (0: a single value): parses the items.
+  std::size_t list_size = 0;
+  std::function<void(Config&, const std::vector<std::string>& items, const std::string& where)> set_list;
 };
 
 /// The key schema of one scenario kind (each provided scenario declares its own beside its config struct).
@@ -48,6 +61,42 @@ class ConfigSchema {
                   Config copy = c;
                   return FormatConfigReal(field(copy));
                 }});
+  }
+  /// A list of exactly `size` numbers, each in `range` (e.g. a position [x, y, z]); `field` returns the
+  /// member (of that size) it sets. A list key is not a sweep axis.
+  ConfigSchema& RealList(std::string key, std::size_t size, ConfigRange range, std::string meaning,
+                         std::function<Eigen::Ref<Eigen::VectorXd>(Config&)> field) {
+    const std::string allowed = "a list of " + std::to_string(size) + " numbers in " + range.ToString();
+    ConfigKey<Config> k{std::move(key), allowed, std::move(meaning),
+                        [allowed](Config&, const std::string&, const std::string& where) {
+                          throw ConfigError(where + ": expected " + allowed);
+                        },
+                        [=](const Config& c) {
+                          Config copy = c;
+                          const Eigen::Ref<Eigen::VectorXd> values = field(copy);
+                          std::string text = "[";
+                          for (Eigen::Index i = 0; i < values.size(); ++i) {
+                            text += (i ? ", " : "") + FormatConfigReal(values[i]);
+                          }
+                          return text + "]";
+                        }};
+    k.list_size = size;
+    k.set_list = [=](Config& c, const std::vector<std::string>& items, const std::string& where) {
+      if (items.size() != size) {
+        throw ConfigError(where + ": expected " + allowed + ", got " + std::to_string(items.size()) + " values");
+      }
+      Eigen::VectorXd values(static_cast<Eigen::Index>(size));  // all checked before any is written
+      for (std::size_t i = 0; i < size; ++i) {
+        const double value = ReadReal(items[i], where + " entry " + std::to_string(i));
+        if (!range.Contains(value)) {
+          throw ConfigError(where + " entry " + std::to_string(i) + ": value " + FormatConfigReal(value) +
+                            " is outside the allowed range " + range.ToString());
+        }
+        values[static_cast<Eigen::Index>(i)] = value;
+      }
+      field(c) = values;
+    };
+    return Add(std::move(k));
   }
   /// An integer in [min, max].
   ConfigSchema& Integer(std::string key, std::int64_t min, std::int64_t max, std::string meaning,

@@ -6,15 +6,18 @@
 #include <cmath>
 #include <initializer_list>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "blocks/constant_source.h"
 #include "blocks/framework/block.h"
 #include "blocks/framework/context.h"
 #include "blocks/framework/diagram.h"
 #include "blocks/framework/diagram_builder.h"
 #include "blocks/framework/simulator.h"
+#include "blocks/models/diagonal_inertia_model.h"
 #include "tests/error_message_assertions.h"
 
 namespace idlearn {
@@ -173,6 +176,111 @@ TEST(OffsetAdapterTest, ConstructorErrorsNameTheParameterAndRange) {
   EXPECT_TRUE(RejectsWith(0.5, kNaN, {"smoothing", "(0, 1]"}));
   EXPECT_THROW(OffsetAdapter(0, 0.5, 1.0, kDt), std::invalid_argument);
   EXPECT_NO_THROW(OffsetAdapter(kJoints, 0.0, 1.0, kDt));  // eta = 0 is allowed (no learning)
+}
+
+/// A plant seen through its acceleration: qdd[k+1] = M^-1 (w[k] + d) with a constant unmodelled torque d.
+/// Outputs "qdd_actual" (the state: the acceleration the previous torque caused) and "q" (a fixed
+/// position); both read no input.
+class AccelerationPlant final : public Block {
+ public:
+  AccelerationPlant(Eigen::VectorXd inertia, Eigen::VectorXd disturbance)
+      : inertia_(std::move(inertia)), disturbance_(std::move(disturbance)) {
+    const int n = static_cast<int>(inertia_.size());
+    w_ = DeclareInputPort("w", n);
+    qdd_ = DeclareDiscreteState("qdd", Eigen::VectorXd::Zero(n));
+    DeclareOutputPort(
+        "qdd_actual", n, [this](const BlockContext& c, VectorView out) { out = c.discrete_state(qdd_); },
+        DependsOn::Nothing());
+    DeclareOutputPort(
+        "q", n, [](const BlockContext&, VectorView out) { out.setConstant(0.3); }, DependsOn::Nothing());
+    DeclarePeriodicUpdate(kDt, [this](const BlockContext& c, DiscreteValues& next) {
+      next.get(qdd_) = (c.input(w_) + disturbance_).cwiseQuotient(inertia_);
+    });
+  }
+
+ private:
+  Eigen::VectorXd inertia_, disturbance_;
+  InputPort w_;
+  DiscreteStateIndex qdd_;
+};
+
+/// |w[k] + d| per joint after `ticks` ticks of the offset adapter closing the loop around the plant
+/// (desired acceleration 0), or +inf where it diverged past 1e12.
+Eigen::VectorXd ResidualAfter(const Eigen::VectorXd& inertia, const Eigen::VectorXd& disturbance, double eta,
+                              bool weighted, double model_error, int ticks) {
+  const int n = static_cast<int>(inertia.size());
+  DiagramBuilder builder;
+  auto& plant = builder.Add<AccelerationPlant>("plant", inertia, disturbance);
+  auto& desired = builder.Add<ConstantSource>("desired", Eigen::VectorXd::Zero(n));
+  OffsetAdapter* adapter = nullptr;
+  if (weighted) {
+    auto model = std::make_shared<DiagonalInertiaModel>(model_error * inertia);
+    adapter = &builder.Add<OffsetAdapter>("offset", model, eta, 1.0, kDt);
+    builder.Connect(plant.output("q"), adapter->input("q"));
+  } else {
+    adapter = &builder.Add<OffsetAdapter>("offset", n, eta, 1.0, kDt);
+  }
+  builder.Connect(desired.output("value"), adapter->input("qdd_desired"));
+  builder.Connect(plant.output("qdd_actual"), adapter->input("qdd_actual"));
+  builder.Connect(adapter->output("w"), plant.input("w"));
+  const Diagram diagram = builder.Build();
+  Simulator simulator(diagram);
+  simulator.Initialize();
+  for (int k = 0; k < ticks; ++k) simulator.Step();
+  Eigen::VectorXd residual = (simulator.context().output(adapter->output("w")) + disturbance).cwiseAbs();
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(residual[i]) || residual[i] > 1e12) residual[i] = std::numeric_limits<double>::infinity();
+  }
+  return residual;
+}
+
+TEST(OffsetAdapterTest, InertiaWeightedStepIsStableAtThePapersLearningRatesWhereThePapersStepDiverges) {
+  // Inertias of a 7-DoF arm [kg m^2], from the shoulder to a 0.01 kg m^2 wrist; an unmodelled torque on
+  // every joint; the step model's M_hat is 80% of the true M.
+  Eigen::VectorXd inertia(7), disturbance(7);
+  inertia << 2.0, 1.5, 0.5, 0.3, 0.05, 0.02, 0.01;
+  disturbance << 3.0, -2.0, 1.0, 0.5, -0.3, 0.2, 0.1;
+  constexpr double kModelError = 0.8;
+  constexpr int kTicks = 400;
+  for (double eta : {0.2, 0.05, 0.01}) {
+    SCOPED_TRACE("eta " + std::to_string(eta));
+    // The loop z[k] = w[k] + d obeys z[k+1] = (1 - eta * g) z[k] with g = M_hat / M = 0.8 on every joint:
+    // |1 - 0.8 eta| < 1, so after k steps |w[k] + d| = (1 - 0.8 eta)^k |d| (w[0] = 0 and the acceleration
+    // measured at tick 1 is the one w[0] caused).
+    const Eigen::VectorXd weighted = ResidualAfter(inertia, disturbance, eta, true, kModelError, kTicks);
+    const double factor = std::pow(1.0 - kModelError * eta, kTicks);
+    for (int i = 0; i < 7; ++i) {
+      EXPECT_NEAR(weighted[i], factor * std::abs(disturbance[i]), 1e-9 * std::abs(disturbance[i])) << "joint " << i;
+    }
+    // The paper's step has the loop gain eta / M_ii: it diverges where that exceeds 2.
+    const Eigen::VectorXd paper = ResidualAfter(inertia, disturbance, eta, false, kModelError, kTicks);
+    for (int i = 0; i < 7; ++i) {
+      const double gain = eta / inertia[i];
+      if (gain > 2.0) {
+        EXPECT_TRUE(std::isinf(paper[i])) << "joint " << i << " gain " << gain;
+      } else {
+        EXPECT_NEAR(paper[i], std::pow(std::abs(1.0 - gain), kTicks) * std::abs(disturbance[i]),
+                    1e-9 * std::abs(disturbance[i]) + 1e-300)
+            << "joint " << i;
+      }
+    }
+  }
+  // The wrist diverges with the paper's step at eta = 0.2 and 0.05 (gains 20 and 5), not at 0.01 (gain 1).
+  EXPECT_TRUE(std::isinf(ResidualAfter(inertia, disturbance, 0.2, false, kModelError, kTicks)[6]));
+  EXPECT_TRUE(std::isinf(ResidualAfter(inertia, disturbance, 0.05, false, kModelError, kTicks)[6]));
+  EXPECT_FALSE(std::isinf(ResidualAfter(inertia, disturbance, 0.01, false, kModelError, kTicks)[6]));
+}
+
+TEST(OffsetAdapterTest, InertiaWeightedStepReadsThePositionAndRejectsANullModel) {
+  auto model = std::make_shared<DiagonalInertiaModel>(Eigen::Vector2d(1.0, 2.0));
+  const OffsetAdapter adapter(model, 0.1, 1.0, kDt);
+  EXPECT_TRUE(adapter.inertia_weighted());
+  ASSERT_EQ(adapter.num_inputs(), 3);
+  EXPECT_EQ(adapter.input_name(2), "q");
+  EXPECT_EQ(adapter.output_dependencies(0), std::vector<int>{1});  // w still reads only qdd_actual
+  EXPECT_FALSE(OffsetAdapter(kJoints, 0.1, 1.0, kDt).inertia_weighted());
+  EXPECT_THROWS_MESSAGE(OffsetAdapter(std::shared_ptr<const InverseDynamicsModel>(), 0.1, 1.0, kDt),
+                        std::invalid_argument, "step model");
 }
 
 }  // namespace

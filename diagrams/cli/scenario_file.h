@@ -75,10 +75,18 @@ ScenarioFile<Config> ApplyScenarioDocument(const ConfigSchema<Config>& schema, c
            schema.keys().front().key + ")";
   };
   std::string sweep_axes;
-  for (const std::string& key : schema.KeyNames()) sweep_axes += (sweep_axes.empty() ? "sweep." : ", sweep.") + key;
+  for (const ConfigKey<Config>& key : schema.keys()) {
+    if (key.list_size == 0) sweep_axes += (sweep_axes.empty() ? "sweep." : ", sweep.") + key.key;
+  }
   for (const ScenarioEntry& entry : document.entries) {
     const std::string where = entry.source + ": key '" + entry.key + "'";
     const bool sweep = entry.key.rfind("sweep.", 0) == 0;
+    const ConfigKey<Config>* list_key = sweep ? nullptr : schema.Find(entry.key);
+    if (list_key != nullptr && list_key->list_size > 0) {
+      if (!entry.is_list) throw ConfigError(where + ": expected " + list_key->allowed + ", got a single value");
+      list_key->set_list(file.base, entry.values, where);
+      continue;
+    }
     if (!sweep && entry.is_list) throw ConfigError(where + ": expected a single value, got a list");
     if (entry.key == "name") {
       file.name = entry.values.front();
@@ -94,7 +102,7 @@ ScenarioFile<Config> ApplyScenarioDocument(const ConfigSchema<Config>& schema, c
     } else if (sweep) {
       const std::string axis = entry.key.substr(6);
       const ConfigKey<Config>* key = schema.Find(axis);
-      if (key == nullptr) {
+      if (key == nullptr || key->list_size > 0) {
         throw ConfigError(entry.source + ": unknown sweep axis '" + entry.key + "'; valid axes: " + sweep_axes);
       }
       if (entry.values.empty()) {

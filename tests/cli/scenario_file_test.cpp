@@ -1,5 +1,8 @@
+#include "diagrams/cli/scenario_file.h"
+
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cstdint>
 #include <initializer_list>
@@ -10,6 +13,7 @@
 
 #include "diagrams/cli/embedded_scenarios.h"
 #include "diagrams/config_error.h"
+#include "diagrams/config_schema.h"
 #include "diagrams/planar/planar_config.h"
 #include "diagrams/planar/planar_scenario.h"
 #include "tests/cli/planar_file_loading.h"
@@ -266,6 +270,50 @@ TEST(ConfigLoaderTest, FlattenedConfigLoadsBackToTheSameConfig) {
   EXPECT_EQ(reloaded.base.learning_rate, 0.123456789);
   EXPECT_EQ(reloaded.base.gp.initial.length_scale, 1.2345678901234567);
   EXPECT_TRUE(reloaded.base.log_csv);
+}
+
+}  // namespace
+}  // namespace idlearn
+
+namespace idlearn {
+namespace {
+
+/// A kind with a list-valued key, as the KUKA study's payload position.
+struct ListConfig {
+  double mass_kg = 1.0;
+  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();
+};
+
+const ConfigSchema<ListConfig>& ListSchema() {
+  static const ConfigSchema<ListConfig> schema = [] {
+    ConfigSchema<ListConfig> s;
+    s.Real("payload.mass_kg", ConfigRange::NonNegative(), "payload mass [kg]",
+           [](ListConfig& c) -> double& { return c.mass_kg; })
+        .RealList("payload.com_m", 3, ConfigRange{-1.0, 1.0}, "payload COM [m]",
+                  [](ListConfig& c) -> Eigen::Ref<Eigen::VectorXd> { return c.com_m; });
+    return s;
+  }();
+  return schema;
+}
+
+ScenarioFile<ListConfig> LoadList(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+  return ApplyScenarioDocument(ListSchema(), ReadScenarioDocument(yaml, "list.yaml", overrides), "list.yaml");
+}
+
+TEST(ConfigLoaderTest, AListKeyTakesExactlyItsNumberOfValuesAndIsNoSweepAxis) {
+  const auto file = LoadList("payload: {mass_kg: 2.0, com_m: [0.0, 0.01, 0.05]}\n");
+  EXPECT_EQ(file.base.com_m, Eigen::Vector3d(0.0, 0.01, 0.05));
+  EXPECT_EQ(LoadList("", {"payload.com_m=[0.1, 0.2, 0.3]"}).base.com_m, Eigen::Vector3d(0.1, 0.2, 0.3));
+  EXPECT_THROWS_MESSAGE(LoadList("payload: {com_m: [0.0, 0.01]}\n"), ConfigError, "list.yaml", "payload.com_m",
+                        "a list of 3 numbers", "got 2");
+  EXPECT_THROWS_MESSAGE(LoadList("payload: {com_m: 0.5}\n"), ConfigError, "payload.com_m", "single value");
+  EXPECT_THROWS_MESSAGE(LoadList("", {"payload.com_m=[0, 0, 5]"}), ConfigError, "--set", "entry 2", "[-1, 1]");
+  EXPECT_THROWS_MESSAGE(LoadList("", {"sweep.payload.com_m=[0, 1]"}), ConfigError, "unknown sweep axis",
+                        "sweep.payload.mass_kg", testing::Lacks("sweep.payload.com_m,"));
+  // The flattened value reads back.
+  std::vector<std::string> overrides;
+  for (const auto& [key, value] : ListSchema().Flatten(file.base)) overrides.push_back(key + "=" + value);
+  EXPECT_EQ(LoadList("", overrides).base.com_m, file.base.com_m);
 }
 
 }  // namespace

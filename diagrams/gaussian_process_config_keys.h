@@ -1,0 +1,73 @@
+#pragma once
+/// @file
+/// The configuration keys of a GaussianProcessErrorModel ("gp.window_size", "gp.kappa", ...), shared by
+/// every scenario kind whose controller has the GP error model.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "blocks/gaussian_process_error_model.h"
+#include "diagrams/config_schema.h"
+
+namespace idlearn {
+
+/// Checks the GP keys that involve each other (min_points <= window_size, lower <= initial <= upper);
+/// throws ConfigError naming `source` and the keys.
+void CheckGaussianProcessKeys(const GaussianProcessErrorModel::Params& gp, const std::string& source);
+
+/// Declares the gp.* keys of `schema` on the parameters `gp` returns, and their cross-key check.
+template <class Config>
+void AddGaussianProcessKeys(ConfigSchema<Config>& schema,
+                            std::function<GaussianProcessErrorModel::Params&(Config&)> gp) {
+  const ConfigRange positive = ConfigRange::Positive();
+  const ConfigRange unit = ConfigRange::UnitInterval();
+  schema
+      .Integer(
+          "gp.window_size", 2, 1000, "N latest points in the GP window",
+          [gp](Config& c, std::int64_t v) { gp(c).window_size = static_cast<int>(v); },
+          [gp](const Config& c) {
+            Config copy = c;
+            return gp(copy).window_size;
+          })
+      .Integer(
+          "gp.min_points", 2, 1000, "points needed before the GP predicts (<= gp.window_size)",
+          [gp](Config& c, std::int64_t v) { gp(c).min_points = static_cast<int>(v); },
+          [gp](const Config& c) {
+            Config copy = c;
+            return gp(copy).min_points;
+          })
+      .Real("gp.kappa", unit, "prediction smoothing kappa (Sec. III-B)",
+            [gp](Config& c) -> double& { return gp(c).prediction_smoothing; })
+      .Real("gp.epsilon", unit, "hyperparameter smoothing epsilon (Sec. III-B)",
+            [gp](Config& c) -> double& { return gp(c).hyperparameters.smoothing; })
+      .Integer(
+          "gp.gradient_steps", 0, 100, "log-likelihood gradient steps per tick (0 = fixed hyperparameters)",
+          [gp](Config& c, std::int64_t v) { gp(c).hyperparameters.gradient_steps = static_cast<int>(v); },
+          [gp](const Config& c) {
+            Config copy = c;
+            return gp(copy).hyperparameters.gradient_steps;
+          })
+      .Real("gp.step_size", positive, "log-space step per unit mean log-likelihood gradient",
+            [gp](Config& c) -> double& { return gp(c).hyperparameters.step_size; });
+  const char* names[3] = {"noise_std", "signal_std", "length_scale"};
+  const char* meanings[3] = {"sigma_y [N or N m]", "sigma_f [N or N m]", "lambda [input units]"};
+  for (int i = 0; i < 3; ++i) {
+    auto pick = [i](GpHyperparameters& h) -> double& {
+      return i == 0 ? h.noise_std : i == 1 ? h.signal_std : h.length_scale;
+    };
+    schema
+        .Real(std::string("gp.initial.") + names[i], positive, std::string("initial ") + meanings[i],
+              [gp, pick](Config& c) -> double& { return pick(gp(c).initial); })
+        .Real(std::string("gp.lower.") + names[i], positive, std::string("lower bound of ") + meanings[i],
+              [gp, pick](Config& c) -> double& { return pick(gp(c).hyperparameters.lower); })
+        .Real(std::string("gp.upper.") + names[i], positive, std::string("upper bound of ") + meanings[i],
+              [gp, pick](Config& c) -> double& { return pick(gp(c).hyperparameters.upper); });
+  }
+  schema.CrossCheck([gp](const Config& c, const std::string& source) {
+    Config copy = c;
+    CheckGaussianProcessKeys(gp(copy), source);
+  });
+}
+
+}  // namespace idlearn
