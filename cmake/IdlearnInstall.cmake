@@ -5,7 +5,7 @@ include(CMakePackageConfigHelpers)
 # Public headers: every header of a library layer except those marked INTERNAL in their first lines
 # (they include third-party headers such as Simbody's or SUNDIALS', and stay inside their layer).
 set(IDLEARN_PUBLIC_HEADERS "")
-foreach(folder solvers blocks/framework blocks blocks/models plants diagrams diagrams/planar)
+foreach(folder solvers blocks/framework blocks blocks/models plants diagrams diagrams/planar diagrams/kuka)
   file(GLOB headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/${folder}/*.h)
   foreach(header ${headers})
     file(STRINGS ${PROJECT_SOURCE_DIR}/${header} head LIMIT_COUNT 4)
@@ -31,6 +31,8 @@ if(IDLEARN_BUILD_APPS)
 endif()
 file(GLOB IDLEARN_SCENARIO_YAML CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/diagrams/scenarios/*.yaml)
 install(FILES ${IDLEARN_SCENARIO_YAML} DESTINATION ${CMAKE_INSTALL_DATADIR}/idlearn/scenarios)
+file(GLOB IDLEARN_ROBOT_MODELS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plants/models/*.urdf)
+install(FILES ${IDLEARN_ROBOT_MODELS} DESTINATION ${CMAKE_INSTALL_DATADIR}/idlearn/models)
 
 set(IDLEARN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/idlearn)
 install(EXPORT idlearnTargets NAMESPACE idlearn:: DESTINATION ${IDLEARN_CMAKE_DIR})

@@ -2,6 +2,8 @@
 idlearn_library(scenarios diagrams)
 file(GLOB IDLEARN_PLANAR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planar/*.cpp)
 target_sources(idlearn_scenarios PRIVATE ${IDLEARN_PLANAR_SOURCES})
+file(GLOB IDLEARN_KUKA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kuka/*.cpp)
+target_sources(idlearn_scenarios PRIVATE ${IDLEARN_KUKA_SOURCES})
 target_link_libraries(idlearn_scenarios PUBLIC idlearn_plants)
 
 # The umbrella target: every layer.

@@ -4,6 +4,7 @@
 /// included ONLY by plants/*.cpp (compiled without NDEBUG, which Debian's Simbody requires); never by a
 /// header or by code outside plants/.
 
+#include <Eigen/Core>
 #include <vector>
 
 #include "Simbody.h"
@@ -35,5 +36,18 @@ struct SimbodyModel {
   std::vector<int> u_begin;
   std::vector<int> u_count;
 };
+
+/// Realizes `model`'s topology and Model stage and fills its default state and tree indexing (the fields
+/// marked "written by SimbodyPlant"). Throws std::invalid_argument for a system SimbodyPlant does not
+/// support: no mobilities, nq != nu, constraints, or auxiliary continuous state (z).
+void PrepareSimbodyModel(SimbodyModel& model);
+
+/// For mobilized body `body` (>= 1) of a prepared `model` at `state` (realized to at least
+/// Stage::Position): writes rows 6 body .. 6 body + 5 of `jacobian` (6 num_bodies x n), the spatial
+/// velocity [angular; linear] of the body origin in Ground per unit u, from its parent's rows (which must
+/// already be written; Ground's rows stay zero), and `inertia`, the body's spatial inertia about its
+/// origin in Ground axes [[I_o, m S(c)], [-m S(c), m 1]] (c: origin to COM). Allocation-free.
+void CalcBodyJacobianAndInertia(const SimbodyModel& model, const SimTK::State& state, int body,
+                                Eigen::MatrixXd& jacobian, Eigen::Matrix<double, 6, 6>& inertia);
 
 }  // namespace idlearn

@@ -53,23 +53,9 @@ class SimbodyPlantWorkspace final : public BlockWorkspace {
   Eigen::VectorXd friction_force;
   Eigen::VectorXd udot;
   Eigen::LLT<Eigen::MatrixXd> cholesky;
+  /// The same for the plant's later model (LaterSimbodyModel), or null.
+  std::unique_ptr<SimbodyPlantWorkspace> later;
 };
-
-Eigen::Vector3d ToEigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
-
-Eigen::Matrix3d ToEigen(const SimTK::Mat33& m) {
-  Eigen::Matrix3d result;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) result(i, j) = m(i, j);
-  }
-  return result;
-}
-
-Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return s;
-}
 
 /// Forward dynamics of the tree for the q and u already in `ws.state` and the generalized forces in
 /// `ws.generalized_force`: M(q) udot = tau_in + f_elements + sum_b J_b^T (F_b - C_b), where F_b are the
@@ -90,33 +76,8 @@ bool ForwardDynamics(const SimbodyModel& model, SimbodyPlantWorkspace& ws) {
   Eigen::Matrix<double, 6, 1> net_force;
   for (int b = 1; b < num_bodies; ++b) {  // rows of Ground (b = 0) stay zero
     const SimTK::MobilizedBodyIndex body_index(b);
-    const SimTK::MobilizedBody& body = model.matter.getMobilizedBody(body_index);
-    const SimTK::Transform& X_GB = body.getBodyTransform(s);
-    const int p = model.parent[b];
-    const Eigen::Vector3d offset =
-        ToEigen(X_GB.p() - model.matter.getMobilizedBody(SimTK::MobilizedBodyIndex(p)).getBodyTransform(s).p());
-    // J_b = (parent's J shifted from P's origin to B's origin) + this mobilizer's hinge columns.
-    auto J_b = ws.jacobian.middleRows<6>(6 * b);
-    const auto J_p = ws.jacobian.middleRows<6>(6 * p);
-    for (int c = 0; c < n; ++c) {
-      const Eigen::Vector3d w = J_p.col(c).head<3>();
-      J_b.col(c).head<3>() = w;
-      J_b.col(c).tail<3>() = J_p.col(c).tail<3>() + w.cross(offset);
-    }
-    for (int k = 0; k < model.u_count[b]; ++k) {
-      const SimTK::SpatialVec h = body.getHCol(s, SimTK::MobilizerUIndex(k));
-      J_b.col(model.u_begin[b] + k) << h[0][0], h[0][1], h[0][2], h[1][0], h[1][1], h[1][2];
-    }
-    // Spatial inertia about B's origin in Ground: [[I_o, m S(c)], [-m S(c), m 1]] (c: B origin to COM).
-    const SimTK::MassProperties& mass_properties = body.getBodyMassProperties(s);
-    const double m = mass_properties.getMass();
-    const Eigen::Matrix3d R = ToEigen(X_GB.R().asMat33());
-    const Eigen::Vector3d c = R * ToEigen(mass_properties.getMassCenter());
-    const Eigen::Matrix3d S = m * Skew(c);
-    inertia.topLeftCorner<3, 3>() = R * ToEigen(mass_properties.calcInertia().toMat33()) * R.transpose();
-    inertia.topRightCorner<3, 3>() = S;
-    inertia.bottomLeftCorner<3, 3>() = -S;
-    inertia.bottomRightCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
+    CalcBodyJacobianAndInertia(model, s, b, ws.jacobian, inertia);
+    const auto J_b = ws.jacobian.middleRows<6>(6 * b);
     ws.jacobian_transpose_inertia.noalias() = J_b.transpose() * inertia;
     ws.mass_matrix.noalias() += ws.jacobian_transpose_inertia * J_b;
     const SimTK::SpatialVec& applied = body_forces[b];
@@ -172,56 +133,39 @@ void CheckCoordinateRatesAreSpeeds(const SimbodyModel& model, const SimTK::State
   }
 }
 
-/// Realizes `model`'s topology and fills its default state and tree indexing. Throws
-/// std::invalid_argument for a system SimbodyPlant does not support.
-void PrepareModel(SimbodyModel& model) {
-  model.default_state = model.system.realizeTopology();
-  model.system.realizeModel(model.default_state);
-  const SimTK::State& state = model.default_state;
-  const int nq = state.getNQ();
-  const int nu = state.getNU();
-  if (nu < 1) throw std::invalid_argument("SimbodyPlant: the Simbody system has no mobilities (needs >= 1)");
-  if (nq != nu) {
-    throw std::invalid_argument("SimbodyPlant: the Simbody system has " + Plural(nq, "coordinate") + " but " +
-                                Plural(nu, "speed") + "; only joints with qdot = u (pin, slider, ...) are supported");
-  }
-  if (model.matter.getNumConstraints() != 0) {
-    throw std::invalid_argument("SimbodyPlant: the Simbody system has " +
-                                Plural(model.matter.getNumConstraints(), "constraint") + "; none are supported");
-  }
-  if (state.getNZ() != 0) {
-    throw std::invalid_argument("SimbodyPlant: the Simbody system has " +
-                                Plural(state.getNZ(), "auxiliary continuous state variable") +
-                                " (z); only (q, u) are integrated");
-  }
-  const int num_bodies = model.matter.getNumBodies();
-  model.parent.assign(num_bodies, -1);
-  model.u_begin.assign(num_bodies, 0);
-  model.u_count.assign(num_bodies, 0);
-  for (int b = 1; b < num_bodies; ++b) {
-    const SimTK::MobilizedBody& body = model.matter.getMobilizedBody(SimTK::MobilizedBodyIndex(b));
-    model.parent[b] = body.getParentMobilizedBody().getMobilizedBodyIndex();
-    model.u_begin[b] = body.getFirstUIndex(state);
-    model.u_count[b] = body.getNumU(state);
-  }
-}
-
 /// A prepared model from `factory`; throws std::invalid_argument if it returns null.
 std::unique_ptr<SimbodyModel> BuildPreparedModel(const SimbodyModelFactory& factory) {
   std::unique_ptr<SimbodyModel> model = factory ? factory() : nullptr;
   if (!model) throw std::invalid_argument("SimbodyPlant: the Simbody model factory must return a model");
-  PrepareModel(*model);
+  PrepareSimbodyModel(*model);
   return model;
 }
 
 }  // namespace
 
-SimbodyPlant::SimbodyPlant(SimbodyModelFactory build_model, std::optional<JointFriction> friction)
+SimbodyPlant::SimbodyPlant(SimbodyModelFactory build_model, std::optional<JointFriction> friction,
+                           std::optional<LaterSimbodyModel> later_model)
     : build_model_(std::move(build_model)), friction_(std::move(friction)) {
   std::unique_ptr<SimbodyModel> model = BuildPreparedModel(build_model_);
   const SimTK::State& state = model->default_state;
   const int nu = state.getNU();
   CheckCoordinateRatesAreSpeeds(*model, state);
+  if (later_model) {
+    if (!std::isfinite(later_model->from_time_sec)) {
+      throw std::invalid_argument("SimbodyPlant: the later model's from_time_sec = " +
+                                  std::to_string(later_model->from_time_sec) + " must be finite (s)");
+    }
+    build_later_model_ = std::move(later_model->build_model);
+    later_model_time_sec_ = later_model->from_time_sec;
+    std::unique_ptr<SimbodyModel> later = BuildPreparedModel(build_later_model_);
+    if (later->default_state.getNU() != nu) {
+      throw std::invalid_argument("SimbodyPlant: the later model has " +
+                                  Plural(later->default_state.getNU(), "mobility") + " but the model has " +
+                                  Plural(nu, "mobility"));
+    }
+    CheckCoordinateRatesAreSpeeds(*later, later->default_state);
+    later_model_ = std::move(later);
+  }
   if (friction_ && friction_->num_joints() != 0 && friction_->num_joints() != nu) {
     throw std::invalid_argument("SimbodyPlant: per-joint friction has " + Plural(friction_->num_joints(), "joint") +
                                 " but the system has " + Plural(nu, "mobility"));
@@ -234,16 +178,19 @@ SimbodyPlant::SimbodyPlant(SimbodyModelFactory build_model, std::optional<JointF
   }
   model_ = std::move(model);
 
-  // Self-check of the allocation-free forward dynamics against Simbody's at two configurations.
-  for (int trial = 1; trial < 3; ++trial) {
+  // Self-check of the allocation-free forward dynamics against Simbody's at two configurations (of each
+  // model).
+  for (int check = 0; check < (later_model_ ? 4 : 2); ++check) {
+    const int trial = 1 + check % 2;
+    const double time_sec = check < 2 ? (later_model_ ? later_model_time_sec_ - 1.0 : 0.0) : later_model_time_sec_;
     Eigen::VectorXd q(nu), u(nu), tau(nu);
     for (int i = 0; i < nu; ++i) {
       q[i] = TrialCoordinate(model_->default_state, trial, i);
       u[i] = (trial == 1 ? 0.4 : -0.25) + 0.07 * i;
       tau[i] = (trial == 1 ? 1.5 : -2.0) + 0.3 * i;
     }
-    const Eigen::VectorXd expected = CalcReferenceAcceleration(q, u, tau);
-    const Eigen::VectorXd actual = CalcAcceleration(q, u, tau);
+    const Eigen::VectorXd expected = CalcReferenceAcceleration(q, u, tau, time_sec);
+    const Eigen::VectorXd actual = CalcAcceleration(q, u, tau, time_sec);
     const double error = (actual - expected).cwiseAbs().maxCoeff();
     if (!(error <= 1e-8 * (1.0 + expected.cwiseAbs().maxCoeff()))) {
       throw std::invalid_argument("SimbodyPlant: forward dynamics differs from Simbody's by " + std::to_string(error) +
@@ -309,14 +256,23 @@ void SimbodyPlant::CheckSizes(const char* method, Eigen::Index q_size, Eigen::In
   CheckSize(method, "tau", tau_size);
 }
 
-Eigen::MatrixXd SimbodyPlant::CalcMassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+std::optional<double> SimbodyPlant::model_switch_time_sec() const {
+  return later_model_ ? std::optional<double>(later_model_time_sec_) : std::nullopt;
+}
+
+const SimbodyModel& SimbodyPlant::ModelAt(double time_sec) const {
+  return later_model_ && time_sec >= later_model_time_sec_ ? *later_model_ : *model_;
+}
+
+Eigen::MatrixXd SimbodyPlant::CalcMassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q, double time_sec) const {
   CheckSize("CalcMassMatrix", "q", q.size());
   const int n = num_mobilities_;
-  SimTK::State state = model_->default_state;
+  const SimbodyModel& model = ModelAt(time_sec);
+  SimTK::State state = model.default_state;
   for (int i = 0; i < n; ++i) state.updQ()[i] = q[i];
-  model_->system.realize(state, SimTK::Stage::Position);
+  model.system.realize(state, SimTK::Stage::Position);
   SimTK::Matrix m;
-  model_->matter.calcM(state, m);
+  model.matter.calcM(state, m);
   Eigen::MatrixXd result(n, n);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) result(i, j) = m(i, j);
@@ -326,34 +282,36 @@ Eigen::MatrixXd SimbodyPlant::CalcMassMatrix(const Eigen::Ref<const Eigen::Vecto
 
 Eigen::VectorXd SimbodyPlant::CalcAcceleration(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                const Eigen::Ref<const Eigen::VectorXd>& u,
-                                               const Eigen::Ref<const Eigen::VectorXd>& tau) const {
+                                               const Eigen::Ref<const Eigen::VectorXd>& tau, double time_sec) const {
   CheckSizes("CalcAcceleration", q.size(), u.size(), tau.size());
   const int n = num_mobilities_;
-  SimbodyPlantWorkspace workspace(nullptr, model_.get(), n);
+  const SimbodyModel& model = ModelAt(time_sec);
+  SimbodyPlantWorkspace workspace(nullptr, &model, n);
   SetQU(workspace.state, q.data(), u.data(), n);
   workspace.generalized_force = tau;
   if (friction_) {
     friction_->Calc(u, workspace.friction_force);
     workspace.generalized_force -= workspace.friction_force;
   }
-  if (!ForwardDynamics(*model_, workspace))
-    return Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+  if (!ForwardDynamics(model, workspace)) return Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
   return workspace.udot;
 }
 
 Eigen::VectorXd SimbodyPlant::CalcReferenceAcceleration(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                         const Eigen::Ref<const Eigen::VectorXd>& u,
-                                                        const Eigen::Ref<const Eigen::VectorXd>& tau) const {
+                                                        const Eigen::Ref<const Eigen::VectorXd>& tau,
+                                                        double time_sec) const {
   CheckSizes("CalcReferenceAcceleration", q.size(), u.size(), tau.size());
   const int n = num_mobilities_;
-  SimTK::State state = model_->default_state;
+  const SimbodyModel& model = ModelAt(time_sec);
+  SimTK::State state = model.default_state;
   SetQU(state, q.data(), u.data(), n);
   Eigen::VectorXd friction_force = Eigen::VectorXd::Zero(n);
   if (friction_) friction_->Calc(u, friction_force);
   SimTK::Vector mobility_forces(n);
   for (int i = 0; i < n; ++i) mobility_forces[i] = tau[i] - friction_force[i];
-  model_->applied_forces.setAllMobilityForces(state, mobility_forces);
-  model_->system.realize(state, SimTK::Stage::Acceleration);
+  model.applied_forces.setAllMobilityForces(state, mobility_forces);
+  model.system.realize(state, SimTK::Stage::Acceleration);
   Eigen::VectorXd udot(n);
   for (int i = 0; i < n; ++i) udot[i] = state.getUDot()[i];
   return udot;
@@ -364,11 +322,19 @@ std::unique_ptr<BlockWorkspace> SimbodyPlant::MakeWorkspace() const {
   // Warm-up: the first realization fills the State's cache entries; do it here rather than in the loop.
   workspace->generalized_force.setZero();
   ForwardDynamics(*workspace->model, *workspace);
+  if (later_model_) {
+    workspace->later =
+        std::make_unique<SimbodyPlantWorkspace>(BuildPreparedModel(build_later_model_), nullptr, num_mobilities_);
+    workspace->later->generalized_force.setZero();
+    ForwardDynamics(*workspace->later->model, *workspace->later);
+  }
   return workspace;
 }
 
 void SimbodyPlant::CalcStateDerivatives(const BlockContext& context, VectorView derivatives) const {
-  auto& workspace = context.workspace<SimbodyPlantWorkspace>();
+  auto& first_workspace = context.workspace<SimbodyPlantWorkspace>();
+  auto& workspace =
+      first_workspace.later && context.time_sec() >= later_model_time_sec_ ? *first_workspace.later : first_workspace;
   const int n = num_mobilities_;
   const ConstVectorView x = context.continuous_state();
   const ConstVectorView tau = context.input(tau_);

@@ -22,6 +22,15 @@ struct SimbodyModel;  // plants/simbody_model.h, visible only to plants/*.cpp
 /// Builds a fresh, identical Simbody model each call (bodies, mobilizers, force elements).
 using SimbodyModelFactory = std::function<std::unique_ptr<SimbodyModel>()>;
 
+/// A second model that replaces a SimbodyPlant's model from `from_time_sec` on (Context time >=
+/// from_time_sec), with the same mobilities, e.g. the same arm with a payload welded to its flange. The
+/// state (q, u) carries over unchanged; each Context's workspace holds both systems, so switching
+/// re-realizes nothing.
+struct LaterSimbodyModel {
+  SimbodyModelFactory build_model;
+  double from_time_sec = 0.0;  ///< s, finite
+};
+
 /// A Simbody plant as a block. Continuous state x = (q, u), size 2n for n mobilities, with qdot = u
 /// (only joints whose generalized speeds are the coordinate rates: pin, slider, ...).
 /// Input "tau" (n): generalized forces (N or N m) held over each tick. Outputs "q" (n) and "qdot" (n):
@@ -61,29 +70,35 @@ class SimbodyPlant : public Block {
   /// Current u (= qdot) of this plant in `context` (a view into the Context).
   ConstVectorView GetVelocities(const Context& context) const;
 
-  /// Simbody's mass matrix M(q) (n x n, kg or kg m^2, via SimbodyMatterSubsystem::calcM). Allocates;
-  /// for tests and setup, not for the control loop. Throws std::invalid_argument if q.size() != n.
-  Eigen::MatrixXd CalcMassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q) const;
-  /// udot (m/s^2 or rad/s^2) at (q, u) under generalized forces tau, friction included: the same
-  /// allocation-free computation as CalcStateDerivatives, in a temporary workspace (so this call
-  /// allocates). Throws std::invalid_argument on a size mismatch (all of size n).
+  /// The time (s) from which the plant uses its later model (LaterSimbodyModel), or nullopt if it has one
+  /// model only.
+  std::optional<double> model_switch_time_sec() const;
+
+  /// Simbody's mass matrix M(q) (n x n, kg or kg m^2, via SimbodyMatterSubsystem::calcM) of the model in
+  /// effect at `time_sec` (s; matters only with a later model). Allocates; for tests and setup, not for
+  /// the control loop. Throws std::invalid_argument if q.size() != n.
+  Eigen::MatrixXd CalcMassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q, double time_sec = 0.0) const;
+  /// udot (m/s^2 or rad/s^2) at (q, u) under generalized forces tau, friction included, for the model in
+  /// effect at `time_sec`: the same allocation-free computation as CalcStateDerivatives, in a temporary
+  /// workspace (so this call allocates). Throws std::invalid_argument on a size mismatch (all of size n).
   Eigen::VectorXd CalcAcceleration(const Eigen::Ref<const Eigen::VectorXd>& q,
                                    const Eigen::Ref<const Eigen::VectorXd>& u,
-                                   const Eigen::Ref<const Eigen::VectorXd>& tau) const;
+                                   const Eigen::Ref<const Eigen::VectorXd>& tau, double time_sec = 0.0) const;
   /// The same udot from Simbody's own forward dynamics (realize(Stage::Acceleration), the articulated-body
   /// method): an independent second method for tests. Allocates. Throws std::invalid_argument on a size
   /// mismatch.
   Eigen::VectorXd CalcReferenceAcceleration(const Eigen::Ref<const Eigen::VectorXd>& q,
                                             const Eigen::Ref<const Eigen::VectorXd>& u,
-                                            const Eigen::Ref<const Eigen::VectorXd>& tau) const;
+                                            const Eigen::Ref<const Eigen::VectorXd>& tau, double time_sec = 0.0) const;
 
-  /// One SimTK::State per Context, created from the system's default state.
+  /// One SimTK::System and State per Context (two with a later model), from the default state.
   std::unique_ptr<BlockWorkspace> MakeWorkspace() const override;
   /// Writes (u, udot) for the state in `context` and the held input tau: sets q and u into the
   /// workspace State in place, realizes it to Stage::Dynamics and solves M(q) udot = tau - f(u) +
   /// (force elements) - (Coriolis, centrifugal, gyroscopic) with a preallocated Cholesky factorisation
   /// (Simbody's realize(Acceleration) allocates on every call). Allocation-free. Writes NaN into udot
-  /// if M(q) is not positive definite (the integrator then reports the failure). Declared as this
+  /// if M(q) is not positive definite (the integrator then reports the failure). Uses the later model
+  /// once the Context's time reaches its from_time_sec. Declared as this
   /// block's time derivatives; the framework calls it through Block::CalcTimeDerivatives().
   void CalcStateDerivatives(const BlockContext& context, VectorView derivatives) const;
 
@@ -95,8 +110,11 @@ class SimbodyPlant : public Block {
   /// two further configurations), a per-joint friction list of the wrong size, or if the allocation-free
   /// forward dynamics disagrees with Simbody's realize(Acceleration) at two test states (e.g. prescribed
   /// motion, or a massless terminal body making M singular).
-  /// `build_model` is called once here and once per Context (workspace).
-  SimbodyPlant(SimbodyModelFactory build_model, std::optional<JointFriction> friction);
+  /// `build_model` is called once here and once per Context (workspace). `later_model`, if given, is
+  /// checked the same way, and also throws std::invalid_argument if its number of mobilities differs or
+  /// its from_time_sec is not finite.
+  SimbodyPlant(SimbodyModelFactory build_model, std::optional<JointFriction> friction,
+               std::optional<LaterSimbodyModel> later_model = std::nullopt);
 
  private:
   void CheckSize(const char* method, const char* what, Eigen::Index size) const;
@@ -104,9 +122,14 @@ class SimbodyPlant : public Block {
   void CheckSizes(const char* method, Eigen::Index q_size, Eigen::Index u_size, Eigen::Index tau_size) const;
   void CalcPositions(const BlockContext& context, VectorView q) const;
   void CalcVelocities(const BlockContext& context, VectorView qdot) const;
+  /// model_ before the switch time, later_model_ from it on.
+  const SimbodyModel& ModelAt(double time_sec) const;
 
   SimbodyModelFactory build_model_;
   std::unique_ptr<const SimbodyModel> model_;
+  SimbodyModelFactory build_later_model_;
+  std::unique_ptr<const SimbodyModel> later_model_;  ///< null without a later model
+  double later_model_time_sec_ = 0.0;
   std::optional<JointFriction> friction_;
   int num_mobilities_ = 0;
   Eigen::VectorXd default_state_;

@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake git clang-format
-  libsimbody-dev libeigen3-dev libsundials-dev libceres-dev
+  libsimbody-dev libeigen3-dev libsundials-dev libceres-dev liburdfdom-dev
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib

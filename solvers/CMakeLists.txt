@@ -1,9 +1,11 @@
-# Layer 1: pure numerics (integrators over SUNDIALS, GP regression, hyperparameter updates, statistics).
+# Layer 1: pure numerics (integrators over SUNDIALS, GP regression, hyperparameter updates, statistics,
+# rigid-body regressor and its Ceres parameter fit; Ceres appears in .cpp files only).
 idlearn_library(solvers solvers)
 target_link_libraries(idlearn_solvers PUBLIC Eigen3::Eigen
   PRIVATE SUNDIALS::arkode_static SUNDIALS::cvode_static SUNDIALS::nvecserial_static
           SUNDIALS::sunlinsoldense_static SUNDIALS::sunmatrixdense_static
-          SUNDIALS::sunnonlinsolfixedpoint_static)
+          SUNDIALS::sunnonlinsolfixedpoint_static
+          Ceres::ceres)
 # SUNDIALS 6 is linked statically while libSimTKmath.so exports an older bundled SUNDIALS API: every
 # program that links this library keeps the static archives' symbols out of its dynamic symbol table,
 # so neither resolves to the other. INTERFACE, so it travels to consumers of the installed package.

@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "diagrams/cli/dynamics_command.h"
 #include "diagrams/cli/embedded_scenarios.h"
 #include "diagrams/cli/scenario_document.h"
 #include "diagrams/cli/scenario_kind.h"
@@ -91,6 +92,8 @@ int main(int argc, char** argv) {
   CLI::App* dot = app.add_subcommand("dot", "Print a scenario's diagram (first run of its sweep) as Graphviz");
   dot->add_option("config", dot_config, "Provided scenario name or YAML path")->capture_default_str();
   dot->add_option("--set", dot_overrides, "Override a key, key=value");
+  DynamicsRequest dynamics_request;
+  CLI::App* dynamics = AddDynamicsCommand(app, dynamics_request);
 
   try {
     app.parse(argc, argv);
@@ -114,6 +117,7 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
+    if (*dynamics) return RunDynamicsCommand(dynamics_request, std::cout, std::cerr);
     if (*dot) {
       std::string source;
       const ScenarioDocument document = LoadDocument(dot_config, dot_overrides, source);

@@ -1,5 +1,6 @@
 #include "diagrams/cli/scenario_kind.h"
 
+#include "diagrams/cli/kuka_command.h"
 #include "diagrams/cli/planar_command.h"
 #include "diagrams/config_error.h"
 
@@ -8,6 +9,7 @@ namespace idlearn {
 const std::vector<ScenarioKind>& ScenarioKinds() {
   static const std::vector<ScenarioKind> kinds = {
       {"planar", &DescribePlanarKeys, &RunPlanarDocument, &PlanarDocumentDot},
+      {"kuka", &DescribeKukaKeys, &RunKukaDocument, &KukaDocumentDot},
   };
   return kinds;
 }

@@ -15,6 +15,9 @@
 #include <tuple>
 #include <vector>
 
+#include "diagrams/cli/kuka_command.h"
+#include "diagrams/cli/scenario_kind.h"
+#include "diagrams/kuka/kuka_config_schema.h"
 #include "diagrams/planar/planar_config.h"
 #include "tests/cli/planar_file_loading.h"
 
@@ -42,10 +45,21 @@ TEST(EmbeddedScenariosTest, EveryScenarioLoadsAndIsNamedAfterItsFile) {
   ASSERT_FALSE(scenarios.empty());
   for (const EmbeddedScenario& scenario : scenarios) {
     SCOPED_TRACE(scenario.name);
-    PlanarScenarioFile file;
-    EXPECT_NO_THROW(file = testing::LoadPlanar(scenario.yaml, scenario.name + ".yaml"));
-    EXPECT_EQ(file.name, scenario.name);  // reports are labelled by the file's name
-    EXPECT_FALSE(testing::PlanarRuns(file).empty());
+    const std::string source = scenario.name + ".yaml";
+    const ScenarioDocument document = ReadScenarioDocument(scenario.yaml, source);
+    const std::string kind = ScenarioKindOf(document, source).name;
+    if (kind == "planar") {
+      PlanarScenarioFile file;
+      EXPECT_NO_THROW(file = LoadPlanarScenarioFile(document, source));
+      EXPECT_EQ(file.name, scenario.name);  // reports are labelled by the file's name
+      EXPECT_FALSE(testing::PlanarRuns(file).empty());
+    } else {
+      ASSERT_EQ(kind, "kuka");
+      KukaScenarioFile file;
+      EXPECT_NO_THROW(file = LoadKukaScenarioFile(document, source));
+      EXPECT_EQ(file.name, scenario.name);
+      EXPECT_FALSE(ExpandSweep(KukaConfigSchema(), file).empty());
+    }
   }
 }
 

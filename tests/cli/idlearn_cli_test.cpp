@@ -115,6 +115,34 @@ TEST_F(CliTest, MissingSubcommandIsAUsageError) {
   EXPECT_EQ(Invoke({"run", "--threads", "-3"}).exit_code, 2);
 }
 
+TEST_F(CliTest, DynamicsPrintsOneJsonObjectAndRefusesBadInputWithExitCode2) {
+  const Invocation ok = Invoke({"dynamics", "kuka_lwr4", "--q", "0,0.5,0,-1,0,0.3,0", "--qdd", "1,0,0,0,0,0,0"});
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const nlohmann::json result = nlohmann::json::parse(ok.out);
+  EXPECT_EQ(result.at("tau").size(), 7u);
+  EXPECT_EQ(result.at("mass_matrix").size(), 7u);
+  EXPECT_EQ(result.at("gravity").size(), 7u);
+  // qdot = 0: tau = M qdd + gravity, so tau - gravity is M's first column.
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_NEAR(result["tau"][i].get<double>() - result["gravity"][i].get<double>(),
+                result["mass_matrix"][i][0].get<double>(), 1e-12);
+  }
+  const Invocation short_q = Invoke({"dynamics", "kuka_lwr4", "--q", "0,0.5"});
+  EXPECT_EQ(short_q.exit_code, 2);
+  EXPECT_TRUE(short_q.out.empty()) << short_q.out;
+  EXPECT_NE(short_q.err.find("--q has 2 values"), std::string::npos) << short_q.err;
+  EXPECT_NE(short_q.err.find("needs 7"), std::string::npos) << short_q.err;
+  const Invocation word = Invoke({"dynamics", "kuka_lwr4", "--q", "0,0,0,0,0,0,0", "--qdot", "0,x,0,0,0,0,0"});
+  EXPECT_EQ(word.exit_code, 2);
+  EXPECT_TRUE(word.out.empty());
+  EXPECT_NE(word.err.find("--qdot: 'x'"), std::string::npos) << word.err;
+  const Invocation unknown = Invoke({"dynamics", "no_such_robot", "--q", "0"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_TRUE(unknown.out.empty());
+  EXPECT_NE(unknown.err.find("no_such_robot"), std::string::npos) << unknown.err;
+  EXPECT_EQ(Invoke({"dynamics", "kuka_lwr4"}).exit_code, 2);  // --q is required
+}
+
 TEST_F(CliTest, ListNamesEveryProvidedScenario) {
   const Invocation r = Invoke({"list"});
   EXPECT_EQ(r.exit_code, 0) << r.err;

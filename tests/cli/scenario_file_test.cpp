@@ -201,13 +201,14 @@ TEST(ConfigLoaderTest, ExpandSweepIsTheCartesianProductFirstAxisOutermost) {
   EXPECT_EQ(testing::PlanarRuns(PlanarScenarioFile{}).size(), 1u);
 }
 
-TEST(ConfigLoaderTest, EveryEmbeddedScenarioLoadsAndBuilds) {
+TEST(ConfigLoaderTest, EveryEmbeddedPlanarScenarioLoadsAndBuilds) {
   const auto& scenarios = EmbeddedScenarios();
   ASSERT_FALSE(scenarios.empty());
   for (std::size_t i = 0; i + 1 < scenarios.size(); ++i) EXPECT_LT(scenarios[i].name, scenarios[i + 1].name);
   for (const EmbeddedScenario& scenario : scenarios) {
     SCOPED_TRACE(scenario.name);
     EXPECT_EQ(FindEmbeddedScenario(scenario.name), &scenario);
+    if (scenario.name.rfind("planar", 0) != 0) continue;  // other kinds: embedded_scenarios_test.cpp
     PlanarScenarioFile file;
     ASSERT_NO_THROW(file = testing::LoadPlanar(scenario.yaml, scenario.name));
     const std::vector<PlanarConfig> runs = testing::PlanarRuns(file);

@@ -1,0 +1,155 @@
+#include "diagrams/cli/kuka_report.h"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <tuple>
+
+#include "diagrams/kuka/kuka_config_schema.h"
+
+namespace idlearn {
+namespace {
+
+/// The paper's simulated columns (policies I-IV) of Table II (acceleration tracking error) and Table III
+/// (mean online offsets), by learning rate and {CONST, +GP}.
+struct PaperRow {
+  std::array<double, 4> table2_const, table2_gp, table3_const, table3_gp;
+};
+const std::map<double, PaperRow> kPaperTables = {
+    {0.20, {{1.76, 1.77, 2.58, 3.66}, {1.85, 2.09, 2.60, 3.49}, {1.96, 1.57, 1.53, 1.10}, {0.13, 0.13, 0.14, 0.08}}},
+    {0.05, {{1.93, 1.36, 2.48, 3.29}, {1.77, 1.93, 2.41, 3.29}, {1.61, 1.51, 1.06, 0.64}, {0.07, 0.04, 0.05, 0.03}}},
+    {0.01, {{2.87, 1.78, 2.82, 3.29}, {1.76, 1.96, 2.33, 3.18}, {0.65, 0.53, 0.44, 0.22}, {0.04, 0.02, 0.02, 0.01}}}};
+
+struct Mean {
+  double sum = 0.0;
+  int count = 0;
+  void Add(double v) {
+    sum += v;
+    ++count;
+  }
+  double value() const { return count ? sum / count : std::nan(""); }
+};
+
+std::string Number(double v, int digits = 3) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : std::string("-");
+}
+
+const PaperRow* PaperRowFor(double rate) {
+  for (const auto& [r, row] : kPaperTables) {
+    if (std::abs(r - rate) <= 1e-9) return &row;
+  }
+  return nullptr;
+}
+
+/// One of Tables II/III: rows learning rate x variant, columns policies; ours, then the paper's.
+std::string Table(const std::string& title, const std::vector<KukaRunResult>& results, bool offsets) {
+  std::set<double, std::greater<double>> rates;
+  std::map<std::tuple<double, int, int>, Mean> cells;  // (rate, variant, policy)
+  for (const KukaRunResult& r : results) {
+    rates.insert(r.config.learning_rate);
+    cells[{r.config.learning_rate, static_cast<int>(r.config.variant), r.config.policy}].Add(
+        offsets ? r.mean_abs_offset : r.tracking_error_acceleration);
+  }
+  std::string out =
+      "## " + title + "\n\n| learning rate: variant | I | II | III | IV | mean | paper I | II | III | IV |\n";
+  out += "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (double rate : rates) {
+    for (ControllerVariant variant : {ControllerVariant::kConst, ControllerVariant::kGpConst}) {
+      Mean mean;
+      std::string row = fmt::format("| {:g}: {} |", rate, VariantName(variant));
+      for (int policy = 1; policy <= 4; ++policy) {
+        const auto it = cells.find({rate, static_cast<int>(variant), policy});
+        const double v = it == cells.end() ? std::nan("") : it->second.value();
+        if (std::isfinite(v)) mean.Add(v);
+        row += " " + Number(v) + " |";
+      }
+      row += " " + Number(mean.value()) + " |";
+      const PaperRow* paper = PaperRowFor(rate);
+      for (int policy = 0; policy < 4; ++policy) {
+        double v = std::nan("");
+        if (paper != nullptr) {
+          const bool gp = variant == ControllerVariant::kGpConst;
+          v = offsets ? (gp ? paper->table3_gp : paper->table3_const)[policy]
+                      : (gp ? paper->table2_gp : paper->table2_const)[policy];
+        }
+        row += " " + Number(v, 2) + " |";
+      }
+      out += row + "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string KukaSummaryJson(const KukaScenarioFile& file, const std::vector<KukaRunResult>& results,
+                            double total_wall_seconds) {
+  nlohmann::ordered_json root;
+  root["scenario"] = file.name;
+  root["wall_seconds"] = total_wall_seconds;
+  nlohmann::ordered_json config;
+  for (const auto& [key, value] : KukaConfigSchema().Flatten(file.base)) config[key] = value;
+  root["config"] = config;
+  nlohmann::ordered_json swept = nlohmann::ordered_json::array();
+  for (const SweepAxis& axis : file.sweep) swept.push_back(axis.key);
+  root["swept_keys"] = swept;
+  nlohmann::ordered_json runs = nlohmann::ordered_json::array();
+  for (const KukaRunResult& r : results) {
+    nlohmann::ordered_json run;
+    const auto values = KukaConfigSchema().Flatten(r.config);
+    for (const SweepAxis& axis : file.sweep) {
+      for (const auto& [key, value] : values) {
+        if (key == axis.key) run[key] = value;
+      }
+    }
+    run["policy"] = r.config.policy;
+    run["variant"] = VariantName(r.config.variant);
+    run["learning_rate"] = r.config.learning_rate;
+    run["seed"] = r.config.seed;
+    run["tracking_error_acceleration"] = r.tracking_error_acceleration;
+    run["tracking_error_acceleration_measured"] = r.tracking_error_acceleration_measured;
+    run["tracking_error_position"] = r.tracking_error_position;
+    run["mean_abs_offset"] = r.mean_abs_offset;
+    run["mean_abs_gp_feedforward"] = r.mean_abs_gp_feedforward;
+    run["max_abs_torque"] = r.max_abs_torque;
+    run["policy_switches"] = r.policy_switches;
+    run["timeouts"] = r.timeouts;
+    run["joint_limit_violations"] = r.joint_limit_violations;
+    run["rejected_samples"] = r.rejected_samples;
+    run["accepted_hyperparameter_updates"] = r.accepted_hyperparameter_updates;
+    run["rejected_hyperparameter_updates"] = r.rejected_hyperparameter_updates;
+    run["ticks"] = r.ticks;
+    run["real_time_factor"] = r.real_time_factor;
+    run["tick_median_us"] = r.tick_median_us;
+    run["tick_p99_us"] = r.tick_p99_us;
+    run["wall_seconds"] = r.wall_seconds;
+    runs.push_back(run);
+  }
+  root["runs"] = runs;
+  return root.dump(2) + "\n";
+}
+
+std::string KukaTableMarkdown(const KukaScenarioFile& file, const std::vector<KukaRunResult>& results) {
+  std::string out = fmt::format("# {}\n\n", file.name);
+  out += Table("Table II: acceleration tracking error [rad/s^2], mean over time, joints and seeds", results, false);
+  out += "\n";
+  out += Table("Table III: mean abs offset w [N m], mean over time, joints and seeds", results, true);
+  out +=
+      "\n## Runs\n\n| policy | variant | learning rate | seed | acc. error | acc. error (measured) | mean abs w | "
+      "mean abs Psi | switches | timeouts | limit violations | real-time factor |\n";
+  out += "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const KukaRunResult& r : results) {
+    out += fmt::format("| {} | {} | {:g} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2f} |\n", r.config.policy,
+                       VariantName(r.config.variant), r.config.learning_rate, r.config.seed,
+                       Number(r.tracking_error_acceleration), Number(r.tracking_error_acceleration_measured),
+                       Number(r.mean_abs_offset), Number(r.mean_abs_gp_feedforward), r.policy_switches, r.timeouts,
+                       r.joint_limit_violations, r.real_time_factor);
+  }
+  return out;
+}
+
+}  // namespace idlearn

@@ -1,0 +1,89 @@
+#pragma once
+/// @file
+/// The part of `idlearn run` every scenario kind shares: expand the sweep, run it on the worker threads
+/// with a progress report, write the output files atomically and print the timing report.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "diagrams/cli/atomic_file.h"
+#include "diagrams/cli/progress_line.h"
+#include "diagrams/cli/scenario_file.h"
+#include "diagrams/cli/scenario_kind.h"
+#include "diagrams/cli/sweep_runner.h"
+#include "solvers/percentiles.h"
+
+namespace idlearn {
+
+/// The results of a sweep and its wall time [s].
+template <class Result>
+struct SweepResults {
+  std::vector<Result> runs;
+  double wall_seconds = 0.0;
+  int workers = 1;
+};
+
+/// Runs every configuration of `file`'s sweep with `run` (Config -> Result) on the threads `options` and the
+/// file ask for, reporting progress on stderr (unless quiet).
+template <class Result, class Config, class Run>
+SweepResults<Result> RunScenarioSweep(const ConfigSchema<Config>& schema, const ScenarioFile<Config>& file,
+                                      const RunOptions& options, Run run) {
+  const std::vector<Config> configs = ExpandSweep(schema, file);
+  const int threads = options.threads > 0 ? options.threads : file.threads;
+  SweepResults<Result> results;
+  results.workers = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  results.workers = std::max(1, std::min<int>(results.workers, static_cast<int>(configs.size())));
+  std::cerr << fmt::format("idlearn: scenario '{}': {} run(s) on {} thread(s)\n", file.name, configs.size(),
+                           results.workers);
+  ProgressLine progress(stderr, ProgressLine::IsTerminal(stderr));
+  const auto start = std::chrono::steady_clock::now();
+  results.runs = RunSweep<Result>(configs, results.workers, run, [&](int done, int total) {
+    if (!options.quiet) progress.Report(done, total);
+  });
+  results.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return results;
+}
+
+/// Writes each (file name, content) into `out_dir` (created if missing), atomically.
+inline void WriteOutputs(const std::string& out_dir, const std::vector<std::pair<std::string, std::string>>& files) {
+  std::filesystem::create_directories(out_dir);
+  for (const auto& [name, content] : files) WriteFileAtomically(out_dir + "/" + name, content);
+}
+
+/// The timing report of a sweep: wall times per run and per control tick (Result has wall_seconds,
+/// tick_median_us, tick_p99_us, tick_max_us and rejected_samples).
+template <class Result>
+std::string TimingReport(const SweepResults<Result>& results) {
+  std::vector<double> run_wall, tick_median, tick_p99;
+  double tick_max = 0.0;
+  std::int64_t rejected = 0;
+  for (const Result& r : results.runs) {
+    tick_max = std::max(tick_max, r.tick_max_us);
+    run_wall.push_back(r.wall_seconds);
+    tick_median.push_back(r.tick_median_us);
+    tick_p99.push_back(r.tick_p99_us);
+    rejected += r.rejected_samples;
+  }
+  const SampleSummary wall = SummarizeSamples(run_wall);
+  return fmt::format(
+      "## Timing ({} runs, {} worker threads, {} hardware threads)\n\n"
+      "- sweep wall time: {:.3f} s\n"
+      "- per run wall time: median {:.4f} s, p95 {:.4f} s, max {:.4f} s\n"
+      "- per control tick (Simulator::Step, controller + plant integration): median of run medians {:.1f} us, "
+      "median of run p99s {:.1f} us, max {:.1f} us\n"
+      "- rejected (non-finite) samples: {}\n",
+      results.runs.size(), results.workers, std::thread::hardware_concurrency(), results.wall_seconds, wall.median,
+      wall.p95, wall.max, SummarizeSamples(tick_median).median, SummarizeSamples(tick_p99).median, tick_max, rejected);
+}
+
+}  // namespace idlearn

@@ -1,0 +1,54 @@
+#pragma once
+/// @file
+/// Every parameter of one run of the KUKA LWR 4+ study (the paper's Section IV-B, in simulation).
+
+#include <Eigen/Core>
+#include <cstdint>
+
+#include "blocks/gaussian_process_error_model.h"
+#include "diagrams/controller_variant.h"
+#include "diagrams/offset_step.h"
+#include "solvers/ode_integrator.h"
+
+namespace idlearn {
+
+/// One run of the KUKA study (units in the field comments; keys and ranges in KukaConfigSchema()).
+struct KukaConfig {
+  KukaConfig() {
+    gp.window_size = 50;
+    gp.min_points = 50;
+    gp.prediction_smoothing = 0.1;
+    gp.hyperparameters.smoothing = 0.5;
+    gp.hyperparameters.step_size = 1.0;
+    gp.hyperparameters.lower.noise_std = 1e-2;
+    gp.initial = GpHyperparameters{1.0, 3.0, 3.0};
+  }
+  double duration_sec = 20.0;         ///< simulated time
+  double control_period_sec = 0.001;  ///< control tick (1 kHz, as the paper's KUKA loop)
+  int policy = 1;                     ///< LQR policy sequence I..IV as 1..4
+  ControllerVariant variant = ControllerVariant::kGpConst;
+  double learning_rate = 0.05;    ///< eta of the offset adapter (dimensionless with the inertia-weighted step)
+  double offset_smoothing = 1.0;  ///< beta of the applied offset's smoothing, (0, 1]
+  OffsetStep offset_step = OffsetStep::kInertiaWeighted;
+  std::int64_t seed = 1;  ///< seeds all noise of the run (biases included)
+
+  // Noise, as the paper's simulation: torque bias and noise on the command, magnitude-dependent
+  // acceleration noise, optional encoder noise.
+  double torque_bias_nm = 0.2;                    ///< per-joint constant bias drawn uniformly from [-b, b] [N m]
+  double torque_noise_std_nm = 0.01;              ///< Gaussian torque noise [N m]
+  double acceleration_noise_std = 0.05;           ///< a of std = a + b |qdd| [rad/s^2]
+  double acceleration_noise_relative_std = 0.05;  ///< b of std = a + b |qdd|
+  double encoder_noise_std_rad = 0.0;             ///< Gaussian noise on measured positions [rad]
+
+  // The true arm.
+  bool friction_enabled = true;  ///< per-joint viscous + Coulomb + stiction friction (KUKA LWR 4+ values)
+  double friction_scale = 1.0;   ///< multiplies every friction coefficient
+  double payload_mass_kg = 0.0;  ///< 0: no payload
+  Eigen::Vector3d payload_com_m = Eigen::Vector3d(0.0, 0.0, 0.05);  ///< in the flange frame [m]
+  double payload_attach_time_sec = 0.0;                             ///< when the payload is attached [s]
+
+  GaussianProcessErrorModel::Params gp;  ///< window, kappa, epsilon, steps, bounds
+  IntegratorSettings integrator;         ///< SUNDIALS method for the arm
+};
+
+}  // namespace idlearn

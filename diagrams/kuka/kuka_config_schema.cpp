@@ -1,0 +1,79 @@
+#include "diagrams/kuka/kuka_config_schema.h"
+
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "diagrams/gaussian_process_config_keys.h"
+#include "diagrams/integrator_config_keys.h"
+
+namespace idlearn {
+namespace {
+
+void CheckKukaCombination(const KukaConfig& c, const std::string& source) {
+  const double ticks = c.duration_sec / c.control_period_sec;
+  if (ticks > 1e8) throw ConfigError(source + ": duration_sec / control_period_sec must be <= 1e8 ticks");
+  if (ticks < 2) throw ConfigError(source + ": duration_sec must be at least two control periods");
+}
+
+ConfigSchema<KukaConfig> MakeKukaConfigSchema() {
+  using C = KukaConfig;
+  const ConfigRange positive = ConfigRange::Positive();
+  const ConfigRange non_negative = ConfigRange::NonNegative();
+  ConfigSchema<C> s;
+  s.Real("duration_sec", positive, "simulated time [s]", [](C& c) -> double& { return c.duration_sec; })
+      .Real("control_period_sec", ConfigRange{0.0, 0.1, true, false}, "control tick [s]",
+            [](C& c) -> double& { return c.control_period_sec; })
+      .Integer(
+          "policy", 1, 4, "LQR policy sequence I..IV", [](C& c, std::int64_t v) { c.policy = static_cast<int>(v); },
+          [](const C& c) { return static_cast<std::int64_t>(c.policy); })
+      .Choice(
+          "variant", "NONE, CONST, GP+CONST", "controller: rbd only, + offset w, + offset w and GP Psi",
+          [](C& c, const std::string& v) { c.variant = ParseVariant(v); },
+          [](const C& c) { return VariantName(c.variant); })
+      .Real("learning_rate", non_negative, "offset learning rate eta (dimensionless with offset.step inertia_weighted)",
+            [](C& c) -> double& { return c.learning_rate; })
+      .Real("offset.smoothing", ConfigRange::UnitInterval(), "beta of w = (1-beta) w + beta w_raw (1 = none)",
+            [](C& c) -> double& { return c.offset_smoothing; })
+      .Choice(
+          "offset.step", "paper, inertia_weighted",
+          "offset step: eq. 8, or weighted by the model's M_hat(q) (stable on light links)",
+          [](C& c, const std::string& v) { c.offset_step = ParseOffsetStep(v); },
+          [](const C& c) { return OffsetStepName(c.offset_step); })
+      .Integer(
+          "seed", 0, std::numeric_limits<std::int32_t>::max(), "seed of all noise of the run (biases included)",
+          [](C& c, std::int64_t v) { c.seed = v; }, [](const C& c) { return c.seed; })
+      .Real("noise.torque_bias_nm", non_negative, "per-joint torque bias drawn from [-b, b] [N m]",
+            [](C& c) -> double& { return c.torque_bias_nm; })
+      .Real("noise.torque_std_nm", non_negative, "Gaussian torque noise std [N m]",
+            [](C& c) -> double& { return c.torque_noise_std_nm; })
+      .Real("noise.acceleration_std", non_negative, "a of acceleration noise std a + b |qdd| [rad/s^2]",
+            [](C& c) -> double& { return c.acceleration_noise_std; })
+      .Real("noise.acceleration_relative_std", non_negative, "b of acceleration noise std a + b |qdd|",
+            [](C& c) -> double& { return c.acceleration_noise_relative_std; })
+      .Real("noise.encoder_std_rad", non_negative, "Gaussian noise on measured positions [rad]",
+            [](C& c) -> double& { return c.encoder_noise_std_rad; })
+      .Boolean("plant.friction.enabled", "per-joint viscous, Coulomb and stiction friction of the true arm",
+               [](C& c) -> bool& { return c.friction_enabled; })
+      .Real("plant.friction.scale", non_negative, "multiplies every friction coefficient",
+            [](C& c) -> double& { return c.friction_scale; })
+      .Real("plant.payload.mass_kg", ConfigRange{0.0, 20.0}, "payload at the flange (0 = none) [kg]",
+            [](C& c) -> double& { return c.payload_mass_kg; })
+      .RealList("plant.payload.com_m", 3, ConfigRange{-1.0, 1.0}, "payload centre of mass in the flange frame [m]",
+                [](C& c) -> Eigen::Ref<Eigen::VectorXd> { return c.payload_com_m; })
+      .Real("plant.payload.attach_time_sec", non_negative, "time the payload is attached [s]",
+            [](C& c) -> double& { return c.payload_attach_time_sec; });
+  AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
+  AddIntegratorKeys<C>(s, [](C& c) -> IntegratorSettings& { return c.integrator; });
+  s.CrossCheck(CheckKukaCombination);
+  return s;
+}
+
+}  // namespace
+
+const ConfigSchema<KukaConfig>& KukaConfigSchema() {
+  static const ConfigSchema<KukaConfig> schema = MakeKukaConfigSchema();
+  return schema;
+}
+
+}  // namespace idlearn

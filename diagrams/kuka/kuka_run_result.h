@@ -1,0 +1,37 @@
+#pragma once
+/// @file
+/// What one run of the KUKA study measured.
+
+#include <cstdint>
+
+#include "diagrams/kuka/kuka_config.h"
+
+namespace idlearn {
+
+/// Metrics of one run (means over the control ticks and the 7 joints unless said otherwise).
+struct KukaRunResult {
+  KukaConfig config;
+  /// mean |qdd_d - qdd_a| with qdd_a the true acceleration (second differences of the noise-free
+  /// positions) [rad/s^2]: Table II's quantity, free of the measurement noise.
+  double tracking_error_acceleration = 0.0;
+  /// the same with the measured (noisy) acceleration the learners see [rad/s^2].
+  double tracking_error_acceleration_measured = 0.0;
+  double tracking_error_position = 0.0;     ///< mean |q - goal| [rad] (how far from the current goal)
+  double mean_abs_offset = 0.0;             ///< mean |w| [N m]: Table III's quantity
+  double mean_abs_gp_feedforward = 0.0;     ///< mean |Psi| [N m]
+  double max_abs_torque = 0.0;              ///< max |tau| commanded [N m]
+  std::int64_t policy_switches = 0;         ///< goal changes of the LQR sequencer
+  std::int64_t timeouts = 0;                ///< goal changes by timeout
+  std::int64_t joint_limit_violations = 0;  ///< ticks with a joint outside its position limits
+  std::int64_t rejected_samples = 0;        ///< non-finite measurements rejected by the learners
+  std::int64_t accepted_hyperparameter_updates = 0;
+  std::int64_t rejected_hyperparameter_updates = 0;
+  std::int64_t ticks = 0;
+  double wall_seconds = 0.0;      ///< wall time of the run
+  double real_time_factor = 0.0;  ///< simulated seconds per wall second
+  double tick_median_us = 0.0;    ///< median wall time of one Simulator::Step [us]
+  double tick_p99_us = 0.0;
+  double tick_max_us = 0.0;
+};
+
+}  // namespace idlearn

@@ -1,0 +1,205 @@
+#include "diagrams/kuka/kuka_scenario.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "blocks/adder.h"
+#include "blocks/framework/diagram_builder.h"
+#include "blocks/framework/signal_logger.h"
+#include "blocks/framework/simulator.h"
+#include "blocks/noise_injector.h"
+#include "blocks/rbd_feedforward.h"
+#include "diagrams/kuka/kuka_policies.h"
+#include "plants/chain_inverse_dynamics_model.h"
+#include "plants/kuka_lwr4_model.h"
+#include "solvers/percentiles.h"
+
+namespace idlearn {
+namespace {
+
+/// Per-joint torque biases drawn uniformly from [-b, b] by a SplitMix64 stream of `seed` (portable).
+Eigen::VectorXd TorqueBiases(std::int64_t seed, double b) {
+  std::uint64_t state = static_cast<std::uint64_t>(seed) * 0x9E3779B97F4A7C15ULL + 0x5EED0B1A5ULL;
+  Eigen::VectorXd bias(kKukaJoints);
+  for (int i = 0; i < kKukaJoints; ++i) {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31;
+    const double unit = static_cast<double>(z >> 11) * 0x1.0p-53;  // [0, 1)
+    bias[i] = b * (2.0 * unit - 1.0);
+  }
+  return bias;
+}
+
+ChainPlant::Params TrueArm(const KukaConfig& config) {
+  ChainPlant::Params params;
+  if (config.friction_enabled && config.friction_scale > 0.0) {
+    params.friction = KukaLwr4JointFriction();
+    for (JointFriction::Params& f : params.friction) {
+      f.viscous *= config.friction_scale;
+      f.coulomb *= config.friction_scale;
+      f.static_friction *= config.friction_scale;
+    }
+  }
+  if (config.payload_mass_kg > 0.0) {
+    params.payload = ChainPlant::Payload{config.payload_mass_kg, config.payload_com_m, config.payload_attach_time_sec};
+  }
+  return params;
+}
+
+}  // namespace
+
+KukaScenario::KukaScenario(const KukaConfig& config) : config_(config) {
+  const double dt = config.control_period_sec;
+  const int n = kKukaJoints;
+  const RigidBodyChain chain = KukaLwr4Chain();
+  auto model = std::make_shared<ChainInverseDynamicsModel>(chain);
+
+  KukaPolicySettings settings;
+  settings.period_sec = dt;
+  DiagramBuilder builder;
+  auto& sequencer = builder.Add<LqrPolicySequencer>("policy", KukaPolicySequencerParams(config.policy, settings));
+  auto& plant = builder.Add<ChainPlant>("arm", chain, TrueArm(config));
+  NoiseInjector::Params encoder = NoiseInjector::GaussianNoise(n, config.encoder_noise_std_rad);
+  auto& encoder_noise = builder.Add<NoiseInjector>("encoder_noise", encoder);
+  auto& estimator = builder.Add<FiniteDifferenceEstimator>("finite_difference", n, dt);
+  NoiseInjector::Params acceleration = NoiseInjector::GaussianNoise(n, config.acceleration_noise_std);
+  acceleration.relative_std = Eigen::VectorXd::Constant(n, config.acceleration_noise_relative_std);
+  auto& acceleration_noise = builder.Add<NoiseInjector>("acceleration_noise", acceleration);
+  auto& true_estimator = builder.Add<FiniteDifferenceEstimator>("true_finite_difference", n, dt);
+  const Eigen::VectorXd upper = KukaJointUpperLimitsRad();
+  auto& limits = builder.Add<JointLimitMonitor>("joint_limits", -upper, upper, dt);
+  auto& feedforward = builder.Add<RbdFeedforward>("rbd_feedforward", model);
+  const bool use_offset = config.variant != ControllerVariant::kNone;
+  const bool use_gp = config.variant == ControllerVariant::kGpConst;
+  auto& torque = builder.Add<Adder>("torque", 1 + (use_offset ? 1 : 0) + (use_gp ? 1 : 0), n);
+  NoiseInjector::Params actuation = NoiseInjector::GaussianNoise(n, config.torque_noise_std_nm);
+  actuation.bias = TorqueBiases(config.seed, config.torque_bias_nm);
+  auto& torque_noise = builder.Add<NoiseInjector>("torque_noise", actuation);
+
+  builder.Connect(plant.output("q"), encoder_noise.input("signal"));
+  builder.Connect(encoder_noise.output("corrupted"), estimator.input("q"));
+  builder.Connect(estimator.output("qdd_actual"), acceleration_noise.input("signal"));
+  builder.Connect(plant.output("q"), true_estimator.input("q"));
+  builder.Connect(plant.output("q"), limits.input("q"));
+  builder.Connect(encoder_noise.output("corrupted"), sequencer.input("q"));
+  builder.Connect(estimator.output("qdot"), sequencer.input("qdot"));
+  builder.Connect(encoder_noise.output("corrupted"), feedforward.input("q"));
+  builder.Connect(estimator.output("qdot"), feedforward.input("qdot"));
+  builder.Connect(sequencer.output("qdd_desired"), feedforward.input("qdd_desired"));
+  builder.Connect(feedforward.output("tau_rbd"), torque.input("u0"));
+  int term = 1;
+  if (use_offset) {
+    OffsetAdapter* offset = nullptr;
+    if (config.offset_step == OffsetStep::kInertiaWeighted) {
+      offset = &builder.Add<OffsetAdapter>("offset", model, config.learning_rate, config.offset_smoothing, dt);
+      builder.Connect(encoder_noise.output("corrupted"), offset->input("q"));
+    } else {
+      offset = &builder.Add<OffsetAdapter>("offset", n, config.learning_rate, config.offset_smoothing, dt);
+    }
+    builder.Connect(sequencer.output("qdd_desired"), offset->input("qdd_desired"));
+    builder.Connect(acceleration_noise.output("corrupted"), offset->input("qdd_actual"));
+    builder.Connect(offset->output("w"), torque.input("u" + std::to_string(term++)));
+    offset_ = offset;
+  }
+  if (use_gp) {
+    auto& gp = builder.Add<GaussianProcessErrorModel>("gp", model, config.gp, dt);
+    builder.Connect(encoder_noise.output("corrupted"), gp.input("q"));
+    builder.Connect(estimator.output("qdot"), gp.input("qdot"));
+    builder.Connect(sequencer.output("qdd_desired"), gp.input("qdd_desired"));
+    builder.Connect(acceleration_noise.output("corrupted"), gp.input("qdd_actual"));
+    builder.Connect(torque.output("sum"), gp.input("tau"));
+    builder.Connect(gp.output("psi"), torque.input("u" + std::to_string(term++)));
+    gp_ = &gp;
+  }
+  builder.Connect(torque.output("sum"), torque_noise.input("signal"));
+  builder.Connect(torque_noise.output("corrupted"), plant.input("tau"));
+
+  plant_ = &plant;
+  sequencer_ = &sequencer;
+  estimator_ = &estimator;
+  true_estimator_ = &true_estimator;
+  limits_ = &limits;
+  torque_ = torque.output("sum");
+  desired_acceleration_ = sequencer.output("qdd_desired");
+  measured_acceleration_ = acceleration_noise.output("corrupted");
+  true_acceleration_ = true_estimator.output("qdd_actual");
+  goal_ = sequencer.output("goal");
+  diagram_ = std::make_unique<Diagram>(builder.Build());
+}
+
+void KukaScenario::SetInitialConditions(Context& context) const {
+  const Eigen::VectorXd home = KukaHomePosture();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kKukaJoints);
+  plant_->SetState(context, home, zero);
+  estimator_->SetInitialMotion(context, home, zero, zero);
+  true_estimator_->SetInitialMotion(context, home, zero, zero);
+  context.SetRandomSeed(static_cast<std::uint64_t>(config_.seed));
+}
+
+KukaRunResult KukaScenario::Run() const {
+  const auto start = std::chrono::steady_clock::now();
+  SimulatorOptions options;
+  options.integrator = config_.integrator;
+  Simulator simulator(*diagram_, options);
+  SetInitialConditions(simulator.context());
+  const auto ticks = static_cast<std::int64_t>(std::llround(config_.duration_sec / config_.control_period_sec));
+
+  SignalLogger log(static_cast<int>(ticks) + 1);
+  log.AddSignal(plant_->output("q"), "q");
+  log.AddSignal(goal_, "goal");
+  log.AddSignal(desired_acceleration_, "qdd_desired");
+  log.AddSignal(measured_acceleration_, "qdd_measured");
+  log.AddSignal(true_acceleration_, "qdd_true");
+  log.AddSignal(torque_, "tau");
+  if (offset_) log.AddSignal(offset_->output("w"), "w");
+  if (gp_) log.AddSignal(gp_->output("psi"), "psi");
+  simulator.AddMonitor([&log](const Context& context) { log.Record(context); });
+  simulator.Initialize();
+
+  std::vector<double> tick_us(static_cast<std::size_t>(ticks));
+  for (std::int64_t k = 0; k < ticks; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    simulator.Step();
+    tick_us[k] = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  KukaRunResult result;
+  result.config = config_;
+  result.ticks = ticks;
+  // qdd at tick k+1 is the acceleration of tick k: pair it with the desired value of tick k (ticks 0..K-1).
+  const auto desired = log.Signal("qdd_desired").topRows(ticks);
+  result.tracking_error_acceleration = (desired - log.Signal("qdd_true").middleRows(1, ticks)).cwiseAbs().mean();
+  result.tracking_error_acceleration_measured =
+      (desired - log.Signal("qdd_measured").middleRows(1, ticks)).cwiseAbs().mean();
+  result.tracking_error_position =
+      (log.Signal("q").topRows(ticks) - log.Signal("goal").topRows(ticks)).cwiseAbs().mean();
+  result.max_abs_torque = log.Signal("tau").topRows(ticks).cwiseAbs().maxCoeff();
+  const Context& context = simulator.context();
+  if (offset_) {
+    result.mean_abs_offset = log.Signal("w").topRows(ticks).cwiseAbs().mean();
+    result.rejected_samples += offset_->RejectedSamples(context);
+  }
+  if (gp_) {
+    result.mean_abs_gp_feedforward = log.Signal("psi").topRows(ticks).cwiseAbs().mean();
+    result.rejected_samples += gp_->RejectedSamples(context);
+    result.accepted_hyperparameter_updates = gp_->AcceptedUpdates(context);
+    result.rejected_hyperparameter_updates = gp_->RejectedUpdates(context);
+  }
+  result.policy_switches = sequencer_->Switches(context);
+  result.timeouts = sequencer_->Timeouts(context);
+  result.joint_limit_violations = limits_->ViolationTicks(context);
+  const SampleSummary tick = SummarizeSamples(tick_us);
+  result.tick_median_us = tick.median;
+  result.tick_p99_us = tick.p99;
+  result.tick_max_us = tick.max;
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.real_time_factor = config_.duration_sec / result.wall_seconds;
+  return result;
+}
+
+}  // namespace idlearn

@@ -1,0 +1,7 @@
+# One GP+CONST run of the KUKA LWR 4+ study: policy I at learning rate 0.01, 20 s at 1 kHz.
+name: kuka_single
+scenario: kuka
+policy: 1
+variant: GP+CONST
+learning_rate: 0.01
+duration_sec: 20.0

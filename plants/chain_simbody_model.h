@@ -1,0 +1,28 @@
+#pragma once
+/// @file
+/// INTERNAL to plants/: the Simbody model of a RigidBodyChain, shared by ChainPlant and
+/// ChainInverseDynamicsModel. Includes Simbody headers (through plants/simbody_model.h), so it may be
+/// included ONLY by plants/*.cpp.
+
+#include <Eigen/Core>
+#include <memory>
+
+#include "plants/simbody_model.h"
+#include "solvers/rigid_body_chain.h"
+
+namespace idlearn {
+
+/// Throws std::invalid_argument, prefixed by `who` and naming the joint, unless `chain` has >= 1 joint,
+/// finite origins, orthonormal rotations (tolerance 1e-9), unit axes (|norm - 1| <= 1e-6), link masses
+/// > 0, symmetric positive definite COM inertias, and a finite gravity vector.
+void CheckRigidBodyChain(const RigidBodyChain& chain, const char* who);
+
+/// A fresh Simbody model of `chain` (not yet prepared): ground = the base frame; per joint a Pin
+/// (revolute) or Slider (prismatic) mobilizer whose axis is the joint axis, at the joint origin in the
+/// parent link frame, carrying the link with MassProperties about its origin; Force::Gravity with the
+/// chain's gravity vector. If `payload_mass_kg` > 0, a point mass at `payload_com_m` (m, in the last link
+/// frame) is welded to the last link. Precondition: CheckRigidBodyChain(chain) passed.
+std::unique_ptr<SimbodyModel> BuildChainSimbodyModel(const RigidBodyChain& chain, double payload_mass_kg = 0.0,
+                                                     const Eigen::Vector3d& payload_com_m = Eigen::Vector3d::Zero());
+
+}  // namespace idlearn
