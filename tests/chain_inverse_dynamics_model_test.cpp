@@ -15,9 +15,11 @@
 
 #include "plants/chain_plant.h"
 #include "plants/kuka_lwr4_model.h"
+#include "solvers/rigid_body_regressor.h"
 #include "tests/allocation_counter.h"
 #include "tests/chain_kinematics_reference.h"
 #include "tests/error_message_assertions.h"
+#include "tests/rigid_body_test_chains.h"
 
 namespace idlearn {
 namespace {
@@ -76,6 +78,29 @@ TEST(ChainInverseDynamicsModelTest, GravityTorqueIsTheGradientOfThePotentialEner
   }
   // Joint 1 (vertical axis) never carries weight.
   EXPECT_NEAR(model.CalcGravityTorque(Uniform(rng, -1, 1))[0], 0.0, 1e-12);
+}
+
+TEST(ChainInverseDynamicsModelTest, AgreesWithTheSolversNewtonEulerOnTheKukaAndOnRandomChains) {
+  // Two independent implementations: Simbody's kinematics (this model) and the pure-Eigen recursive
+  // Newton-Euler of solvers/rigid_body_regressor (the rigid-body fit's model), on the URDF arm and on random
+  // chains with mixed axes, rotated joint frames, a prismatic joint and tilted gravity.
+  std::mt19937 rng(2024);
+  std::vector<RigidBodyChain> chains = {KukaLwr4Chain()};
+  for (int n : {3, 4}) chains.push_back(testing::RandomChain(rng, n));
+  for (const RigidBodyChain& chain : chains) {
+    const ChainInverseDynamicsModel model(chain);
+    auto workspace = model.MakeWorkspace();
+    Eigen::VectorXd tau(chain.num_joints());
+    for (int sample = 0; sample < 20; ++sample) {
+      const testing::RandomJointState state = testing::RandomState(chain, rng);
+      model.CalcTorque(state.q, state.qdot, state.qdd, tau, workspace.get());
+      const Eigen::VectorXd reference = CalcInverseDynamics(chain, state.q, state.qdot, state.qdd);
+      EXPECT_LT((tau - reference).cwiseAbs().maxCoeff(), 1e-10 * (1.0 + reference.cwiseAbs().maxCoeff()))
+          << chain.num_joints() << " joints, sample " << sample << "\n"
+          << tau.transpose() << "\n"
+          << reference.transpose();
+    }
+  }
 }
 
 TEST(ChainInverseDynamicsModelTest, CalcTorqueDoesNotAllocate) {

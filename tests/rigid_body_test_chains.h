@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Chains shared by the rigid-body regressor and parameter-fit tests: the nominal 7-DoF KUKA LWR 4+ from
-/// its parameter table (docs/kuka_lwr4_model.md), random chains with mixed axes, offsets and joint types, and random
+/// Chains shared by the rigid-body regressor and parameter-fit tests: the nominal 7-DoF KUKA LWR 4+ (the
+/// plants' URDF model), random chains with mixed axes, offsets and joint types, and random
 /// physically consistent links and joint states.
 
 #include <Eigen/Geometry>
@@ -9,47 +9,15 @@
 #include <random>
 #include <string>
 
+#include "plants/kuka_lwr4_model.h"
 #include "solvers/rigid_body_chain.h"
 
 namespace idlearn::testing {
 
 inline constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
-/// The nominal KUKA LWR 4+ (kinematics and inertias of the parameter table; rpy = 0 at every joint).
-inline RigidBodyChain KukaLwr4Chain() {
-  struct Row {
-    double origin_z, axis_x, axis_y, axis_z, q_limit_deg, qdot_limit_deg, torque_limit, mass, com_y, com_z;
-    double ixx, iyy, izz, ixy, ixz, iyz;
-  };
-  const Row rows[7] = {
-      {0.102, 0, 0, 1, 170, 110, 176, 2.3034, 0.02333, 0.11815, 0.015608, 0.015347, 0.004407, 0, 0, 0.003192},
-      {0.2085, 0, -1, 0, 120, 110, 176, 2.3034, -0.03275, 0.07366, 0.014235, 0.014132, 0.004248, 0, 0, 0.002281},
-      {0.1915, 0, 0, 1, 170, 128, 100, 2.3034, -0.02333, 0.11815, 0.015610, 0.015348, 0.004407, 0, 0, -0.003192},
-      {0.2085, 0, 1, 0, 120, 128, 100, 2.3034, 0.03274, 0.07366, 0.014234, 0.014132, 0.004248, 0, 0, -0.002281},
-      {0.1915, 0, 0, 1, 170, 204, 100, 1.6006, 0.02078, 0.08621, 0.008808, 0.008135, 0.003597, 0, 0, 0.002614},
-      {0.1985, 0, -1, 0, 120, 184, 38, 1.8, 0.0006, 0.0004, 0.0049, 0.0047, 0.0036, 0, 0, 0},
-      {0.078, 0, 0, 1, 170, 184, 38, 0.3, 0, -0.01581, 0.001, 0.001, 0.001, 0, 0, 0},
-  };
-  RigidBodyChain chain;
-  chain.name = "kuka_lwr4";
-  for (int i = 0; i < 7; ++i) {
-    const Row& row = rows[i];
-    ChainJoint joint;
-    joint.name = "lwr_joint_" + std::to_string(i + 1);
-    joint.link_name = "lwr_link_" + std::to_string(i + 1);
-    joint.origin_m = Eigen::Vector3d(0.0, 0.0, row.origin_z);
-    joint.axis = Eigen::Vector3d(row.axis_x, row.axis_y, row.axis_z);
-    joint.position_lower = -row.q_limit_deg * kDegree;
-    joint.position_upper = row.q_limit_deg * kDegree;
-    joint.velocity_limit = row.qdot_limit_deg * kDegree;
-    joint.effort_limit = row.torque_limit;
-    joint.link.mass_kg = row.mass;
-    joint.link.com_m = Eigen::Vector3d(0.0, row.com_y, row.com_z);
-    joint.link.inertia_com << row.ixx, row.ixy, row.ixz, row.ixy, row.iyy, row.iyz, row.ixz, row.iyz, row.izz;
-    chain.joints.push_back(joint);
-  }
-  return chain;
-}
+/// The nominal KUKA LWR 4+ as the plants read it from plants/models/kuka_lwr4.urdf (the parameter table).
+inline RigidBodyChain KukaLwr4Chain() { return ::idlearn::KukaLwr4Chain(); }
 
 /// A uniformly distributed rotation (from a normalised Gaussian quaternion).
 inline Eigen::Matrix3d RandomRotation(std::mt19937& rng) {

@@ -9,6 +9,7 @@
 #include <set>
 #include <tuple>
 
+#include "diagrams/cli/report_cells.h"
 #include "diagrams/kuka/kuka_config_schema.h"
 
 namespace idlearn {
@@ -24,20 +25,6 @@ const std::map<double, PaperRow> kPaperTables = {
     {0.05, {{1.93, 1.36, 2.48, 3.29}, {1.77, 1.93, 2.41, 3.29}, {1.61, 1.51, 1.06, 0.64}, {0.07, 0.04, 0.05, 0.03}}},
     {0.01, {{2.87, 1.78, 2.82, 3.29}, {1.76, 1.96, 2.33, 3.18}, {0.65, 0.53, 0.44, 0.22}, {0.04, 0.02, 0.02, 0.01}}}};
 
-struct Mean {
-  double sum = 0.0;
-  int count = 0;
-  void Add(double v) {
-    sum += v;
-    ++count;
-  }
-  double value() const { return count ? sum / count : std::nan(""); }
-};
-
-std::string Number(double v, int digits = 3) {
-  return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : std::string("-");
-}
-
 const PaperRow* PaperRowFor(double rate) {
   for (const auto& [r, row] : kPaperTables) {
     if (std::abs(r - rate) <= 1e-9) return &row;
@@ -48,7 +35,7 @@ const PaperRow* PaperRowFor(double rate) {
 /// One of Tables II/III: rows learning rate x variant, columns policies; ours, then the paper's.
 std::string Table(const std::string& title, const std::vector<KukaRunResult>& results, bool offsets) {
   std::set<double, std::greater<double>> rates;
-  std::map<std::tuple<double, int, int>, Mean> cells;  // (rate, variant, policy)
+  std::map<std::tuple<double, int, int>, RunningMean> cells;  // (rate, variant, policy)
   for (const KukaRunResult& r : results) {
     rates.insert(r.config.learning_rate);
     cells[{r.config.learning_rate, static_cast<int>(r.config.variant), r.config.policy}].Add(
@@ -59,15 +46,15 @@ std::string Table(const std::string& title, const std::vector<KukaRunResult>& re
   out += "|---|---|---|---|---|---|---|---|---|---|\n";
   for (double rate : rates) {
     for (ControllerVariant variant : {ControllerVariant::kConst, ControllerVariant::kGpConst}) {
-      Mean mean;
+      RunningMean mean;
       std::string row = fmt::format("| {:g}: {} |", rate, VariantName(variant));
       for (int policy = 1; policy <= 4; ++policy) {
         const auto it = cells.find({rate, static_cast<int>(variant), policy});
         const double v = it == cells.end() ? std::nan("") : it->second.value();
         if (std::isfinite(v)) mean.Add(v);
-        row += " " + Number(v) + " |";
+        row += " " + NumberCell(v, 3) + " |";
       }
-      row += " " + Number(mean.value()) + " |";
+      row += " " + NumberCell(mean.value(), 3) + " |";
       const PaperRow* paper = PaperRowFor(rate);
       for (int policy = 0; policy < 4; ++policy) {
         double v = std::nan("");
@@ -76,7 +63,7 @@ std::string Table(const std::string& title, const std::vector<KukaRunResult>& re
           v = offsets ? (gp ? paper->table3_gp : paper->table3_const)[policy]
                       : (gp ? paper->table2_gp : paper->table2_const)[policy];
         }
-        row += " " + Number(v, 2) + " |";
+        row += " " + NumberCell(v, 2) + " |";
       }
       out += row + "\n";
     }
@@ -122,11 +109,8 @@ std::string KukaSummaryJson(const KukaScenarioFile& file, const std::vector<Kuka
     run["rejected_samples"] = r.rejected_samples;
     run["accepted_hyperparameter_updates"] = r.accepted_hyperparameter_updates;
     run["rejected_hyperparameter_updates"] = r.rejected_hyperparameter_updates;
-    run["ticks"] = r.ticks;
     run["real_time_factor"] = r.real_time_factor;
-    run["tick_median_us"] = r.tick_median_us;
-    run["tick_p99_us"] = r.tick_p99_us;
-    run["wall_seconds"] = r.wall_seconds;
+    AddRunTiming(run, r);
     runs.push_back(run);
   }
   root["runs"] = runs;
@@ -143,11 +127,12 @@ std::string KukaTableMarkdown(const KukaScenarioFile& file, const std::vector<Ku
       "mean abs Psi | switches | timeouts | limit violations | real-time factor |\n";
   out += "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const KukaRunResult& r : results) {
-    out += fmt::format("| {} | {} | {:g} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2f} |\n", r.config.policy,
-                       VariantName(r.config.variant), r.config.learning_rate, r.config.seed,
-                       Number(r.tracking_error_acceleration), Number(r.tracking_error_acceleration_measured),
-                       Number(r.mean_abs_offset), Number(r.mean_abs_gp_feedforward), r.policy_switches, r.timeouts,
-                       r.joint_limit_violations, r.real_time_factor);
+    out +=
+        fmt::format("| {} | {} | {:g} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2f} |\n", r.config.policy,
+                    VariantName(r.config.variant), r.config.learning_rate, r.config.seed,
+                    NumberCell(r.tracking_error_acceleration, 3), NumberCell(r.tracking_error_acceleration_measured, 3),
+                    NumberCell(r.mean_abs_offset, 3), NumberCell(r.mean_abs_gp_feedforward, 3), r.policy_switches,
+                    r.timeouts, r.joint_limit_violations, r.real_time_factor);
   }
   return out;
 }

@@ -9,6 +9,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "diagrams/cli/report_cells.h"
 #include "diagrams/planar/planar_config_schema.h"
 
 namespace idlearn {
@@ -17,20 +18,6 @@ namespace {
 /// The paper's Table I (position tracking error; noise level -> {no GP, GP}).
 const std::map<double, std::pair<double, double>> kPaperTableOne = {
     {1e-2, {0.058, 0.058}}, {1e-3, {0.056, 0.037}}, {1e-4, {0.057, 0.018}}, {1e-5, {0.057, 0.018}}};
-
-struct Mean {
-  double sum = 0.0;
-  int count = 0;
-  void Add(double v) {
-    sum += v;
-    ++count;
-  }
-  double value() const { return count ? sum / count : std::nan(""); }
-};
-
-std::string Number(double v, int digits = 4) {
-  return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : std::string("-");
-}
 
 }  // namespace
 
@@ -58,12 +45,8 @@ std::string SummaryJson(const PlanarScenarioFile& file, const std::vector<Planar
     run["jitter_recoveries"] = r.jitter_recoveries;
     run["accepted_hyperparameter_updates"] = r.accepted_hyperparameter_updates;
     run["rejected_hyperparameter_updates"] = r.rejected_hyperparameter_updates;
-    run["ticks"] = r.ticks;
     run["integrator_steps"] = r.integrator_steps;
-    run["tick_median_us"] = r.tick_median_us;
-    run["tick_p99_us"] = r.tick_p99_us;
-    run["tick_max_us"] = r.tick_max_us;
-    run["wall_seconds"] = r.wall_seconds;
+    AddRunTiming(run, r);
     runs.push_back(run);
   }
   root["runs"] = runs;
@@ -73,8 +56,8 @@ std::string SummaryJson(const PlanarScenarioFile& file, const std::vector<Planar
 std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<PlanarRunResult>& results) {
   std::string out = fmt::format("# {}\n\n", file.name);
   std::set<double> noises, rates;
-  std::map<std::pair<double, int>, Mean> error, offset;  // (noise, variant) -> mean over rates and seeds
-  std::map<std::pair<double, int>, Mean> error_by_rate, offset_by_rate;  // (rate, variant), noise <= 1e-3
+  std::map<std::pair<double, int>, RunningMean> error, offset;  // (noise, variant) -> mean over rates and seeds
+  std::map<std::pair<double, int>, RunningMean> error_by_rate, offset_by_rate;  // (rate, variant), noise <= 1e-3
   for (const PlanarRunResult& r : results) {
     const int v = static_cast<int>(r.config.variant);
     noises.insert(r.config.noise_std);
@@ -99,13 +82,13 @@ std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<Plan
     std::string paper_c = "-", paper_g = "-", paper_ratio = "-";
     for (const auto& [level, values] : kPaperTableOne) {
       if (std::abs(level - noise) <= 1e-9 * level) {
-        paper_c = Number(values.first, 3);
-        paper_g = Number(values.second, 3);
-        paper_ratio = Number(values.second / values.first, 2);
+        paper_c = NumberCell(values.first, 3);
+        paper_g = NumberCell(values.second, 3);
+        paper_ratio = NumberCell(values.second / values.first, 2);
       }
     }
-    out += fmt::format("| {:g} | {} | {} | {} | {} | {} | {} |\n", noise, Number(c), Number(g), Number(g / c, 3),
-                       paper_c, paper_g, paper_ratio);
+    out += fmt::format("| {:g} | {} | {} | {} | {} | {} | {} |\n", noise, NumberCell(c, 4), NumberCell(g, 4),
+                       NumberCell(g / c, 3), paper_c, paper_g, paper_ratio);
   }
 
   out += "\n## Fig. 2 data: per learning rate, mean over noise levels <= 1e-3 and seeds\n\n";
@@ -116,13 +99,14 @@ std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<Plan
   for (double rate : rates) {
     const double wc = offset_by_rate[{rate, kConst}].value();
     const double wg = offset_by_rate[{rate, kGp}].value();
-    out += fmt::format("| {:g} | {} | {} | {} | {} | {} |\n", rate, Number(error_by_rate[{rate, kConst}].value()),
-                       Number(error_by_rate[{rate, kGp}].value()), Number(wc), Number(wg),
-                       std::isfinite(wc) && std::isfinite(wg) ? fmt::format("{:.1f}%", 100.0 * (1.0 - wg / wc)) : "-");
+    out +=
+        fmt::format("| {:g} | {} | {} | {} | {} | {} |\n", rate, NumberCell(error_by_rate[{rate, kConst}].value(), 4),
+                    NumberCell(error_by_rate[{rate, kGp}].value(), 4), NumberCell(wc, 4), NumberCell(wg, 4),
+                    std::isfinite(wc) && std::isfinite(wg) ? fmt::format("{:.1f}%", 100.0 * (1.0 - wg / wc)) : "-");
   }
 
   // Mean |w| per learning rate at each noise level (the Fig. 2 claim, level by level).
-  std::map<std::pair<double, double>, std::array<Mean, 3>> offset_by_rate_noise;
+  std::map<std::pair<double, double>, std::array<RunningMean, 3>> offset_by_rate_noise;
   for (const PlanarRunResult& r : results) {
     offset_by_rate_noise[{r.config.learning_rate, r.config.noise_std}][static_cast<int>(r.config.variant)].Add(
         r.mean_abs_offset);
@@ -139,7 +123,7 @@ std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<Plan
       const double wc = cell[kConst].value();
       const double wg = cell[kGp].value();
       out +=
-          fmt::format(" {} / {} ({}) |", Number(wc, 3), Number(wg, 3),
+          fmt::format(" {} / {} ({}) |", NumberCell(wc, 3), NumberCell(wg, 3),
                       std::isfinite(wc) && std::isfinite(wg) ? fmt::format("{:.1f}%", 100.0 * (1.0 - wg / wc)) : "-");
     }
     out += "\n";
@@ -147,8 +131,8 @@ std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<Plan
 
   out += "\n## Mean abs w [N] per noise level\n\n| noise level | CONST | GP+CONST |\n|---|---|---|\n";
   for (auto it = noises.rbegin(); it != noises.rend(); ++it) {
-    out += fmt::format("| {:g} | {} | {} |\n", *it, Number(offset[{*it, kConst}].value()),
-                       Number(offset[{*it, kGp}].value()));
+    out += fmt::format("| {:g} | {} | {} |\n", *it, NumberCell(offset[{*it, kConst}].value(), 4),
+                       NumberCell(offset[{*it, kGp}].value(), 4));
   }
   return out;
 }

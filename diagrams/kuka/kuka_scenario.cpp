@@ -10,6 +10,7 @@
 #include "blocks/framework/diagram_builder.h"
 #include "blocks/framework/signal_logger.h"
 #include "blocks/framework/simulator.h"
+#include "blocks/framework/tick_timing.h"
 #include "blocks/noise_injector.h"
 #include "blocks/rbd_feedforward.h"
 #include "diagrams/kuka/kuka_policies.h"
@@ -161,12 +162,7 @@ KukaRunResult KukaScenario::Run() const {
   simulator.AddMonitor([&log](const Context& context) { log.Record(context); });
   simulator.Initialize();
 
-  std::vector<double> tick_us(static_cast<std::size_t>(ticks));
-  for (std::int64_t k = 0; k < ticks; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    simulator.Step();
-    tick_us[k] = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-  }
+  const SampleSummary tick = StepAndTime(simulator, ticks);
 
   KukaRunResult result;
   result.config = config_;
@@ -193,7 +189,6 @@ KukaRunResult KukaScenario::Run() const {
   result.policy_switches = sequencer_->Switches(context);
   result.timeouts = sequencer_->Timeouts(context);
   result.joint_limit_violations = limits_->ViolationTicks(context);
-  const SampleSummary tick = SummarizeSamples(tick_us);
   result.tick_median_us = tick.median;
   result.tick_p99_us = tick.p99;
   result.tick_max_us = tick.max;

@@ -9,6 +9,7 @@
 #include "blocks/framework/diagram_builder.h"
 #include "blocks/framework/signal_logger.h"
 #include "blocks/framework/simulator.h"
+#include "blocks/framework/tick_timing.h"
 #include "blocks/models/diagonal_inertia_model.h"
 #include "blocks/rbd_feedforward.h"
 #include "blocks/tracking_policy.h"
@@ -102,12 +103,7 @@ PlanarRunResult PlanarScenario::Run() const {
   simulator.AddMonitor([&log](const Context& context) { log.Record(context); });
   simulator.Initialize();
 
-  std::vector<double> tick_us(static_cast<std::size_t>(ticks));
-  for (std::int64_t k = 0; k < ticks; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    simulator.Step();
-    tick_us[k] = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-  }
+  const SampleSummary tick = StepAndTime(simulator, ticks);
 
   PlanarRunResult result;
   result.config = config_;
@@ -137,7 +133,6 @@ PlanarRunResult PlanarScenario::Run() const {
   result.integrator_steps = simulator.integrator_statistics().steps;
   if (config_.log_csv) result.csv_log = log.ToCsv();
 
-  const SampleSummary tick = SummarizeSamples(tick_us);
   result.tick_median_us = tick.median;
   result.tick_p99_us = tick.p99;
   result.tick_max_us = tick.max;
