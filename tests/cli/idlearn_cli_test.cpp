@@ -217,3 +217,44 @@ TEST_F(CliTest, TinyRunWritesASummaryWithEveryRun) {
 
 }  // namespace
 }  // namespace idlearn
+
+namespace idlearn {
+namespace {
+
+TEST_F(CliTest, KukaRunWritesTablesAndEverySweptKey) {
+  const fs::path out = scratch_ / "kuka";
+  const Invocation r = Invoke({"run", "kuka_single", "--set", "duration_sec=0.05", "--set", "sweep.policy=[2,3]",
+                               "--set", "plant.payload.mass_kg=0.5", "--set", "plant.payload.com_m=[0,0,0.04]",
+                               "--quiet", "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Entries(out), (std::set<std::string>{"summary.json", "table.md"}));
+  EXPECT_NE(r.out.find("Table II"), std::string::npos);
+  EXPECT_NE(r.out.find("Table III"), std::string::npos);
+  const nlohmann::json summary = nlohmann::json::parse(ReadFile(out / "summary.json"));
+  EXPECT_EQ(summary.at("swept_keys"), nlohmann::json::array({"policy"}));
+  EXPECT_EQ(summary.at("config").at("plant.payload.com_m"), "[0, 0, 0.04]");
+  const nlohmann::json& runs = summary.at("runs");
+  ASSERT_EQ(runs.size(), 2u);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    EXPECT_EQ(runs[i].at("policy").get<int>(), static_cast<int>(i) + 2);
+    for (const char* field : {"tracking_error_acceleration", "mean_abs_offset", "policy_switches", "timeouts",
+                              "joint_limit_violations", "real_time_factor", "ticks"}) {
+      EXPECT_TRUE(runs[i].contains(field)) << field;
+    }
+    EXPECT_EQ(runs[i].at("ticks").get<int>(), 50);  // 0.05 s at 1 kHz
+  }
+  // Bad KUKA keys: usage error naming the key and range, nothing written.
+  const Invocation bad = Invoke({"run", "kuka_single", "--set", "policy=5", "--out", (scratch_ / "bad").string()});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("'policy'"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("integer in [1, 4]"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(scratch_ / "bad"));
+  const Invocation dot = Invoke({"dot", "kuka_single"});
+  ASSERT_EQ(dot.exit_code, 0) << dot.err;
+  for (const char* block : {"policy", "arm", "rbd_feedforward", "offset", "gp", "torque_noise", "acceleration_noise"}) {
+    EXPECT_NE(dot.out.find(block), std::string::npos) << block;
+  }
+}
+
+}  // namespace
+}  // namespace idlearn
