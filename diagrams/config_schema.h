@@ -129,6 +129,16 @@ class ConfigSchema {
                   return std::string(field(copy) ? "true" : "false");
                 }});
   }
+  /// Free text, e.g. a file path (any single YAML value, empty allowed: `''`); `field` returns the member it sets.
+  /// The value is not checked here (check it in a CrossCheck, naming the key).
+  ConfigSchema& Text(std::string key, std::string meaning, std::function<std::string&(Config&)> field) {
+    return Add({std::move(key), "text", std::move(meaning),
+                [=](Config& c, const std::string& text, const std::string&) { field(c) = text; },
+                [=](const Config& c) {
+                  Config copy = c;
+                  return field(copy);
+                }});
+  }
   /// One of the names in `allowed`; `set` throws std::invalid_argument for any other name.
   ConfigSchema& Choice(std::string key, std::string allowed, std::string meaning,
                        std::function<void(Config&, const std::string&)> set,

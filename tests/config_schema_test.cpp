@@ -21,6 +21,7 @@ struct TestConfig {
   bool enabled = false;
   std::string mode = "fast";
   Eigen::Vector3d offset_m = Eigen::Vector3d(0.0, 0.0, 0.1);
+  std::string path;
 };
 
 ConfigSchema<TestConfig> MakeSchema() {
@@ -39,6 +40,7 @@ ConfigSchema<TestConfig> MakeSchema() {
           [](const TestConfig& c) { return c.mode; })
       .RealList("offset_m", 3, ConfigRange{-1.0, 1.0}, "a position [m]",
                 [](TestConfig& c) -> Eigen::Ref<Eigen::VectorXd> { return c.offset_m; })
+      .Text("path", "a file path", [](TestConfig& c) -> std::string& { return c.path; })
       .CrossCheck([](const TestConfig& c, const std::string& source) {
         if (c.enabled && c.count > 5) throw ConfigError(source + ": key 'count' must be <= 5 when 'enabled'");
       });
@@ -81,21 +83,29 @@ TEST(ConfigSchemaTest, EachKindOfKeySetsChecksAndWritesBack) {
   schema.Find("enabled")->set(c, "yes", "here");
   schema.Find("mode")->set(c, "slow", "here");
   schema.Find("offset_m")->set_list(c, {"0.5", "-0.25", "1"}, "here");
+  schema.Find("path")->set(c, "out/a b.urdf", "here");
   EXPECT_EQ(c.rate, 0.25);
   EXPECT_EQ(c.count, 7);
   EXPECT_TRUE(c.enabled);
   EXPECT_EQ(c.mode, "slow");
   EXPECT_EQ(c.offset_m, Eigen::Vector3d(0.5, -0.25, 1.0));
-  EXPECT_EQ(
-      schema.Flatten(c),
-      (std::vector<std::pair<std::string, std::string>>{
-          {"rate", "0.25"}, {"count", "7"}, {"enabled", "true"}, {"mode", "slow"}, {"offset_m", "[0.5, -0.25, 1]"}}));
+  EXPECT_EQ(schema.Flatten(c), (std::vector<std::pair<std::string, std::string>>{{"rate", "0.25"},
+                                                                                 {"count", "7"},
+                                                                                 {"enabled", "true"},
+                                                                                 {"mode", "slow"},
+                                                                                 {"offset_m", "[0.5, -0.25, 1]"},
+                                                                                 {"path", "out/a b.urdf"}}));
+  TestConfig empty_path = c;
+  schema.Find("path")->set(empty_path, "", "here");  // empty text is a value (e.g. "none")
+  EXPECT_EQ(empty_path.path, "");
+  EXPECT_EQ(schema.Find("path")->get(empty_path), "");
   EXPECT_EQ(schema.Find("offset_m")->list_size, 3u);
   EXPECT_EQ(schema.Find("rate")->list_size, 0u);
   EXPECT_EQ(schema.Find("nothing"), nullptr);
   const std::string help = schema.Describe(TestConfig());
-  EXPECT_TRUE(testing::ContainsAll(help, {"rate", "(0, 1], default 0.5", "integer in [1, 10], default 3",
-                                          "a list of 3 numbers in [-1, 1], default [0, 0, 0.1]"}));
+  EXPECT_TRUE(testing::ContainsAll(
+      help, {"rate", "(0, 1], default 0.5", "integer in [1, 10], default 3",
+             "a list of 3 numbers in [-1, 1], default [0, 0, 0.1]", "a file path; text, default"}));
 }
 
 TEST(ConfigSchemaTest, BadValuesNameTheKeyAndTheAllowedValues) {

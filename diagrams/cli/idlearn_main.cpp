@@ -86,6 +86,18 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet", options.quiet, "No progress line");
   run->footer("Configuration keys (nested YAML maps, or dotted for --set):\n" + DescribeAllKeys());
 
+  std::string fit_config = "kuka_fit";
+  std::vector<std::string> fit_overrides;
+  RunOptions fit_options;
+  CLI::App* fit_rbd =
+      app.add_subcommand("fit-rbd",
+                         "Fit the KUKA rigid-body model to an excitation experiment (a kuka_fit scenario); write "
+                         "DIR/fitted_model.urdf and DIR/fit_summary.json");
+  fit_rbd->add_option("config", fit_config, "Provided kuka_fit scenario name or path of a YAML kuka_fit file")
+      ->capture_default_str();
+  fit_rbd->add_option("--set", fit_overrides, "Override a key, key=value in YAML syntax (repeatable)");
+  fit_rbd->add_option("--out", fit_options.out_dir, "Output directory (default: out/<scenario name>)");
+
   CLI::App* list = app.add_subcommand("list", "Name the provided scenarios");
   std::string dot_config = kDefaultScenario;
   std::vector<std::string> dot_overrides;
@@ -106,6 +118,16 @@ int main(int argc, char** argv) {
       std::string source;
       const ScenarioDocument document = LoadDocument(config, overrides, source);
       return ScenarioKindOf(document, source).run(document, source, options);
+    }
+    if (*fit_rbd) {
+      std::string source;
+      const ScenarioDocument document = LoadDocument(fit_config, fit_overrides, source);
+      const ScenarioKind& kind = ScenarioKindOf(document, source);
+      if (kind.name != "kuka_fit") {
+        throw ConfigError(source + ": fit-rbd runs kuka_fit scenarios, this one is of kind '" + kind.name +
+                          "' (use `idlearn run`)");
+      }
+      return kind.run(document, source, fit_options);
     }
     if (*list) {
       for (const EmbeddedScenario& s : EmbeddedScenarios()) {

@@ -1,6 +1,7 @@
 #include "diagrams/cli/scenario_kind.h"
 
 #include "diagrams/cli/kuka_command.h"
+#include "diagrams/cli/kuka_fit_command.h"
 #include "diagrams/cli/planar_command.h"
 #include "diagrams/config_error.h"
 
@@ -10,6 +11,7 @@ const std::vector<ScenarioKind>& ScenarioKinds() {
   static const std::vector<ScenarioKind> kinds = {
       {"planar", &DescribePlanarKeys, &RunPlanarDocument, &PlanarDocumentDot},
       {"kuka", &DescribeKukaKeys, &RunKukaDocument, &KukaDocumentDot},
+      {"kuka_fit", &DescribeKukaFitKeys, &RunKukaFitDocument, &KukaFitDocumentDot},
   };
   return kinds;
 }

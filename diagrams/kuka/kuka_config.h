@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
 
 #include "blocks/gaussian_process_error_model.h"
 #include "diagrams/controller_variant.h"
@@ -46,6 +47,11 @@ struct KukaConfig {
   double payload_mass_kg = 0.0;  ///< 0: no payload
   Eigen::Vector3d payload_com_m = Eigen::Vector3d(0.0, 0.0, 0.05);  ///< in the flange frame [m]
   double payload_attach_time_sec = 0.0;                             ///< when the payload is attached [s]
+
+  /// The controller's rigid-body model (feedforward, offset step, GP prior): a URDF file of a 7-joint chain, e.g. the
+  /// fitted_model.urdf of `idlearn fit-rbd`; empty = the nominal KukaLwr4Chain(). The true arm is always
+  /// KukaLwr4Chain().
+  std::string model_urdf;
 
   GaussianProcessErrorModel::Params gp;  ///< window, kappa, epsilon, steps, bounds
   IntegratorSettings integrator;         ///< SUNDIALS method for the arm

@@ -2,10 +2,13 @@
 
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "diagrams/gaussian_process_config_keys.h"
 #include "diagrams/integrator_config_keys.h"
+#include "diagrams/kuka/kuka_policies.h"
+#include "plants/urdf_chain_reader.h"
 
 namespace idlearn {
 namespace {
@@ -14,6 +17,17 @@ void CheckKukaCombination(const KukaConfig& c, const std::string& source) {
   const double ticks = c.duration_sec / c.control_period_sec;
   if (ticks > 1e8) throw ConfigError(source + ": duration_sec / control_period_sec must be <= 1e8 ticks");
   if (ticks < 2) throw ConfigError(source + ": duration_sec must be at least two control periods");
+  if (!c.model_urdf.empty()) {
+    try {
+      const RigidBodyChain model = ReadUrdfChainFile(c.model_urdf);
+      if (model.num_joints() != kKukaJoints) {
+        throw std::invalid_argument("'" + c.model_urdf + "' has " + std::to_string(model.num_joints()) +
+                                    " moving joints, the KUKA LWR 4+ has " + std::to_string(kKukaJoints));
+      }
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(source + ": key 'model.urdf': " + e.what());
+    }
+  }
 }
 
 ConfigSchema<KukaConfig> MakeKukaConfigSchema() {
@@ -62,7 +76,11 @@ ConfigSchema<KukaConfig> MakeKukaConfigSchema() {
       .RealList("plant.payload.com_m", 3, ConfigRange{-1.0, 1.0}, "payload centre of mass in the flange frame [m]",
                 [](C& c) -> Eigen::Ref<Eigen::VectorXd> { return c.payload_com_m; })
       .Real("plant.payload.attach_time_sec", non_negative, "time the payload is attached [s]",
-            [](C& c) -> double& { return c.payload_attach_time_sec; });
+            [](C& c) -> double& { return c.payload_attach_time_sec; })
+      .Text("model.urdf",
+            "URDF file of the controller's rigid-body model (7 joints, e.g. a fitted_model.urdf); '' = the nominal "
+            "KukaLwr4Chain",
+            [](C& c) -> std::string& { return c.model_urdf; });
   AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
   AddIntegratorKeys<C>(s, [](C& c) -> IntegratorSettings& { return c.integrator; });
   s.CrossCheck(CheckKukaCombination);

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "blocks/adder.h"
@@ -14,26 +16,28 @@
 #include "blocks/noise_injector.h"
 #include "blocks/rbd_feedforward.h"
 #include "diagrams/kuka/kuka_policies.h"
+#include "diagrams/kuka/kuka_torque_biases.h"
 #include "plants/chain_inverse_dynamics_model.h"
 #include "plants/kuka_lwr4_model.h"
+#include "plants/urdf_chain_reader.h"
 #include "solvers/percentiles.h"
 
 namespace idlearn {
 namespace {
 
-/// Per-joint torque biases drawn uniformly from [-b, b] by a SplitMix64 stream of `seed` (portable).
-Eigen::VectorXd TorqueBiases(std::int64_t seed, double b) {
-  std::uint64_t state = static_cast<std::uint64_t>(seed) * 0x9E3779B97F4A7C15ULL + 0x5EED0B1A5ULL;
-  Eigen::VectorXd bias(kKukaJoints);
-  for (int i = 0; i < kKukaJoints; ++i) {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    z ^= z >> 31;
-    const double unit = static_cast<double>(z >> 11) * 0x1.0p-53;  // [0, 1)
-    bias[i] = b * (2.0 * unit - 1.0);
+/// The controller's rigid-body model: config.model_urdf, or the nominal KukaLwr4Chain() if it is empty.
+RigidBodyChain ModelChain(const KukaConfig& config, const RigidBodyChain& nominal) {
+  if (config.model_urdf.empty()) return nominal;
+  try {
+    RigidBodyChain model = ReadUrdfChainFile(config.model_urdf);
+    if (model.num_joints() != kKukaJoints) {
+      throw std::invalid_argument("'" + config.model_urdf + "' has " + std::to_string(model.num_joints()) +
+                                  " moving joints, the KUKA LWR 4+ has " + std::to_string(kKukaJoints));
+    }
+    return model;
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("KukaScenario: key 'model.urdf': ") + e.what());
   }
-  return bias;
 }
 
 ChainPlant::Params TrueArm(const KukaConfig& config) {
@@ -57,8 +61,8 @@ ChainPlant::Params TrueArm(const KukaConfig& config) {
 KukaScenario::KukaScenario(const KukaConfig& config) : config_(config) {
   const double dt = config.control_period_sec;
   const int n = kKukaJoints;
-  const RigidBodyChain chain = KukaLwr4Chain();
-  auto model = std::make_shared<ChainInverseDynamicsModel>(chain);
+  const RigidBodyChain chain = KukaLwr4Chain();  // the true arm
+  auto model = std::make_shared<ChainInverseDynamicsModel>(ModelChain(config, chain));
 
   KukaPolicySettings settings;
   settings.period_sec = dt;
@@ -79,7 +83,7 @@ KukaScenario::KukaScenario(const KukaConfig& config) : config_(config) {
   const bool use_gp = config.variant == ControllerVariant::kGpConst;
   auto& torque = builder.Add<Adder>("torque", 1 + (use_offset ? 1 : 0) + (use_gp ? 1 : 0), n);
   NoiseInjector::Params actuation = NoiseInjector::GaussianNoise(n, config.torque_noise_std_nm);
-  actuation.bias = TorqueBiases(config.seed, config.torque_bias_nm);
+  actuation.bias = KukaTorqueBiases(config.seed, config.torque_bias_nm);
   auto& torque_noise = builder.Add<NoiseInjector>("torque_noise", actuation);
 
   builder.Connect(plant.output("q"), encoder_noise.input("signal"));

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "diagrams/cli/kuka_command.h"
+#include "diagrams/cli/kuka_fit_command.h"
 #include "diagrams/cli/scenario_kind.h"
 #include "diagrams/kuka/kuka_config_schema.h"
 #include "diagrams/planar/planar_config.h"
@@ -53,6 +54,10 @@ TEST(EmbeddedScenariosTest, EveryScenarioLoadsAndIsNamedAfterItsFile) {
       EXPECT_NO_THROW(file = LoadPlanarScenarioFile(document, source));
       EXPECT_EQ(file.name, scenario.name);  // reports are labelled by the file's name
       EXPECT_FALSE(testing::PlanarRuns(file).empty());
+    } else if (kind == "kuka_fit") {
+      KukaFitScenarioFile file;
+      EXPECT_NO_THROW(file = LoadKukaFitScenarioFile(document, source));
+      EXPECT_EQ(file.name, scenario.name);
     } else {
       ASSERT_EQ(kind, "kuka");
       KukaScenarioFile file;
