@@ -19,11 +19,11 @@ KukaFitConfig CleanConfig() {
   KukaFitConfig config;
   config.duration_sec = 3.0;
   config.base_frequency_hz = 0.4;
-  config.friction_enabled = false;
-  config.torque_bias_nm = 0.0;
-  config.torque_noise_std_nm = 0.0;
-  config.acceleration_noise_std = 0.0;
-  config.acceleration_noise_relative_std = 0.0;
+  config.disturbances.friction_enabled = false;
+  config.disturbances.torque_bias_nm = 0.0;
+  config.disturbances.torque_noise_std_nm = 0.0;
+  config.disturbances.acceleration_noise_std = 0.0;
+  config.disturbances.acceleration_noise_relative_std = 0.0;
   config.integrator.relative_tolerance = 1e-10;
   config.integrator.absolute_tolerance = 1e-10;
   return config;
@@ -112,7 +112,7 @@ TEST(KukaExcitationExperimentTest, NoisyFitWithFrictionBeatsTheStartingModel) {
 TEST(KukaExcitationExperimentTest, NonFiniteSamplesAreRejectedByTheFit) {
   KukaFitConfig config = CleanConfig();
   config.duration_sec = 0.1;
-  config.acceleration_noise_relative_std = 1e308;  // overflows the measured accelerations to inf
+  config.disturbances.acceleration_noise_relative_std = 1e308;  // overflows the measured accelerations to inf
   EXPECT_THROWS_MESSAGE(RunKukaFit(config), std::invalid_argument, "qdd", "not finite");
 }
 

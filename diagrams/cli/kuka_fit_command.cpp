@@ -62,8 +62,8 @@ std::string KukaFitReport(const KukaFitScenarioFile& file, const KukaFitRunResul
       "friction {} (not in the model).\nSamples: {} training, {} held out (the last {:g}).\n\n"
       "| joint | held-out RMSE fitted [N m] | held-out RMSE start [N m] | training RMSE fitted [N m] |\n"
       "|---|---|---|---|\n",
-      file.name, file.base.model_mass_scale, file.base.friction_enabled ? "on" : "off", fit.num_training_samples,
-      fit.num_held_out_samples, file.base.held_out_fraction);
+      file.name, file.base.model_mass_scale, file.base.disturbances.friction_enabled ? "on" : "off",
+      fit.num_training_samples, fit.num_held_out_samples, file.base.held_out_fraction);
   for (int j = 0; j < static_cast<int>(fit.training_rmse.size()); ++j) {
     const bool held = fit.held_out_rmse.size() > j;
     out += fmt::format("| {} | {} | {} | {:.4f} |\n", j + 1, held ? fmt::format("{:.4f}", fit.held_out_rmse[j]) : "-",

@@ -8,6 +8,7 @@
 
 #include "blocks/gaussian_process_error_model.h"
 #include "diagrams/controller_variant.h"
+#include "diagrams/kuka/kuka_disturbances.h"
 #include "diagrams/offset_step.h"
 #include "solvers/ode_integrator.h"
 
@@ -35,16 +36,10 @@ struct KukaConfig {
 
   // Noise, as the paper's simulation: torque bias and noise on the command, magnitude-dependent
   // acceleration noise, optional encoder noise.
-  double torque_bias_nm = 0.2;                    ///< per-joint constant bias drawn uniformly from [-b, b] [N m]
-  double torque_noise_std_nm = 0.01;              ///< Gaussian torque noise [N m]
-  double acceleration_noise_std = 0.05;           ///< a of std = a + b |qdd| [rad/s^2]
-  double acceleration_noise_relative_std = 0.05;  ///< b of std = a + b |qdd|
-  double encoder_noise_std_rad = 0.0;             ///< Gaussian noise on measured positions [rad]
+  KukaDisturbances disturbances;  ///< friction of the true arm, torque, acceleration and encoder noise
 
   // The true arm.
-  bool friction_enabled = true;  ///< per-joint viscous + Coulomb + stiction friction (KUKA LWR 4+ values)
-  double friction_scale = 1.0;   ///< multiplies every friction coefficient
-  double payload_mass_kg = 0.0;  ///< 0: no payload
+  double payload_mass_kg = 0.0;                                     ///< 0: no payload
   Eigen::Vector3d payload_com_m = Eigen::Vector3d(0.0, 0.0, 0.05);  ///< in the flange frame [m]
   double payload_attach_time_sec = 0.0;                             ///< when the payload is attached [s]
 

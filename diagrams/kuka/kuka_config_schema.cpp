@@ -7,6 +7,7 @@
 
 #include "diagrams/gaussian_process_config_keys.h"
 #include "diagrams/integrator_config_keys.h"
+#include "diagrams/kuka/kuka_disturbance_keys.h"
 #include "diagrams/kuka/kuka_policies.h"
 #include "plants/urdf_chain_reader.h"
 
@@ -56,23 +57,10 @@ ConfigSchema<KukaConfig> MakeKukaConfigSchema() {
           [](const C& c) { return OffsetStepName(c.offset_step); })
       .Integer(
           "seed", 0, std::numeric_limits<std::int32_t>::max(), "seed of all noise of the run (biases included)",
-          [](C& c, std::int64_t v) { c.seed = v; }, [](const C& c) { return c.seed; })
-      .Real("noise.torque_bias_nm", non_negative, "per-joint torque bias drawn from [-b, b] [N m]",
-            [](C& c) -> double& { return c.torque_bias_nm; })
-      .Real("noise.torque_std_nm", non_negative, "Gaussian torque noise std [N m]",
-            [](C& c) -> double& { return c.torque_noise_std_nm; })
-      .Real("noise.acceleration_std", non_negative, "a of acceleration noise std a + b |qdd| [rad/s^2]",
-            [](C& c) -> double& { return c.acceleration_noise_std; })
-      .Real("noise.acceleration_relative_std", non_negative, "b of acceleration noise std a + b |qdd|",
-            [](C& c) -> double& { return c.acceleration_noise_relative_std; })
-      .Real("noise.encoder_std_rad", non_negative, "Gaussian noise on measured positions [rad]",
-            [](C& c) -> double& { return c.encoder_noise_std_rad; })
-      .Boolean("plant.friction.enabled", "per-joint viscous, Coulomb and stiction friction of the true arm",
-               [](C& c) -> bool& { return c.friction_enabled; })
-      .Real("plant.friction.scale", non_negative, "multiplies every friction coefficient",
-            [](C& c) -> double& { return c.friction_scale; })
-      .Real("plant.payload.mass_kg", ConfigRange{0.0, 20.0}, "payload at the flange (0 = none) [kg]",
-            [](C& c) -> double& { return c.payload_mass_kg; })
+          [](C& c, std::int64_t v) { c.seed = v; }, [](const C& c) { return c.seed; });
+  AddKukaDisturbanceKeys<C>(s, [](C& c) -> KukaDisturbances& { return c.disturbances; });
+  s.Real("plant.payload.mass_kg", ConfigRange{0.0, 20.0}, "payload at the flange (0 = none) [kg]",
+         [](C& c) -> double& { return c.payload_mass_kg; })
       .RealList("plant.payload.com_m", 3, ConfigRange{-1.0, 1.0}, "payload centre of mass in the flange frame [m]",
                 [](C& c) -> Eigen::Ref<Eigen::VectorXd> { return c.payload_com_m; })
       .Real("plant.payload.attach_time_sec", non_negative, "time the payload is attached [s]",

@@ -24,14 +24,7 @@ constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 ChainPlant::Params TrueArm(const KukaFitConfig& config) {
   ChainPlant::Params params;
-  if (config.friction_enabled && config.friction_scale > 0.0) {
-    params.friction = KukaLwr4JointFriction();
-    for (JointFriction::Params& f : params.friction) {
-      f.viscous *= config.friction_scale;
-      f.coulomb *= config.friction_scale;
-      f.static_friction *= config.friction_scale;
-    }
-  }
+  params.friction = KukaTrueArmFriction(config.disturbances);
   return params;
 }
 
@@ -66,15 +59,15 @@ KukaExcitationExperiment::KukaExcitationExperiment(const KukaFitConfig& config) 
   auto& tracking = builder.Add<TrackingPolicy>("tracking", n, config.kp, config.kd);
   auto& feedforward =
       builder.Add<RbdFeedforward>("rbd_feedforward", std::make_shared<ChainInverseDynamicsModel>(chain));
-  NoiseInjector::Params actuation = NoiseInjector::GaussianNoise(n, config.torque_noise_std_nm);
-  actuation.bias = KukaTorqueBiases(config.seed, config.torque_bias_nm);
+  NoiseInjector::Params actuation = NoiseInjector::GaussianNoise(n, config.disturbances.torque_noise_std_nm);
+  actuation.bias = KukaTorqueBiases(config.seed, config.disturbances.torque_bias_nm);
   auto& torque_noise = builder.Add<NoiseInjector>("torque_noise", actuation);
   auto& plant = builder.Add<ChainPlant>("arm", chain, TrueArm(config));
-  auto& encoder_noise =
-      builder.Add<NoiseInjector>("encoder_noise", NoiseInjector::GaussianNoise(n, config.encoder_noise_std_rad));
+  auto& encoder_noise = builder.Add<NoiseInjector>(
+      "encoder_noise", NoiseInjector::GaussianNoise(n, config.disturbances.encoder_noise_std_rad));
   auto& estimator = builder.Add<FiniteDifferenceEstimator>("finite_difference", n, dt);
-  NoiseInjector::Params acceleration = NoiseInjector::GaussianNoise(n, config.acceleration_noise_std);
-  acceleration.relative_std = Eigen::VectorXd::Constant(n, config.acceleration_noise_relative_std);
+  NoiseInjector::Params acceleration = NoiseInjector::GaussianNoise(n, config.disturbances.acceleration_noise_std);
+  acceleration.relative_std = Eigen::VectorXd::Constant(n, config.disturbances.acceleration_noise_relative_std);
   auto& acceleration_noise = builder.Add<NoiseInjector>("acceleration_noise", acceleration);
 
   builder.Connect(trajectory.output("q_ref"), tracking.input("q_ref"));

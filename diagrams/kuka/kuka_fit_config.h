@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "diagrams/kuka/kuka_disturbances.h"
 #include "solvers/ode_integrator.h"
 
 namespace idlearn {
@@ -36,16 +37,10 @@ struct KukaFitConfig {
   double kd = 20.0;                ///< tracking gain [1/s]
 
   // Noise, as the KUKA study: torque bias and noise on the command, acceleration noise, encoder noise.
-  std::int64_t seed = 1;                          ///< seeds all noise (biases included)
-  double torque_bias_nm = 0.2;                    ///< per-joint constant bias drawn uniformly from [-b, b] [N m]
-  double torque_noise_std_nm = 0.01;              ///< Gaussian torque noise [N m]
-  double acceleration_noise_std = 0.05;           ///< a of std = a + b |qdd| [rad/s^2]
-  double acceleration_noise_relative_std = 0.05;  ///< b of std = a + b |qdd|
-  double encoder_noise_std_rad = 0.0;             ///< Gaussian noise on measured positions [rad]
+  std::int64_t seed = 1;          ///< seeds all noise (biases included)
+  KukaDisturbances disturbances;  ///< friction of the true arm, torque, acceleration and encoder noise
 
   // The true arm.
-  bool friction_enabled = true;  ///< per-joint viscous + Coulomb + stiction friction (KUKA LWR 4+ values)
-  double friction_scale = 1.0;   ///< multiplies every friction coefficient
 
   // The model the fit starts from.
   double model_mass_scale = 1.3;  ///< multiplies every link's mass and inertia of KukaLwr4Chain()

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "diagrams/integrator_config_keys.h"
+#include "diagrams/kuka/kuka_disturbance_keys.h"
 
 namespace idlearn {
 namespace {
@@ -44,24 +45,11 @@ ConfigSchema<KukaFitConfig> MakeKukaFitConfigSchema() {
       .Real("tracking.kd", ConfigRange{0.0, 1e3}, "tracking gain kd [1/s]", [](C& c) -> double& { return c.kd; })
       .Integer(
           "seed", 0, std::numeric_limits<std::int32_t>::max(), "seed of all noise of the run (biases included)",
-          [](C& c, std::int64_t v) { c.seed = v; }, [](const C& c) { return c.seed; })
-      .Real("noise.torque_bias_nm", non_negative, "per-joint torque bias drawn from [-b, b] [N m]",
-            [](C& c) -> double& { return c.torque_bias_nm; })
-      .Real("noise.torque_std_nm", non_negative, "Gaussian torque noise std [N m]",
-            [](C& c) -> double& { return c.torque_noise_std_nm; })
-      .Real("noise.acceleration_std", non_negative, "a of acceleration noise std a + b |qdd| [rad/s^2]",
-            [](C& c) -> double& { return c.acceleration_noise_std; })
-      .Real("noise.acceleration_relative_std", non_negative, "b of acceleration noise std a + b |qdd|",
-            [](C& c) -> double& { return c.acceleration_noise_relative_std; })
-      .Real("noise.encoder_std_rad", non_negative, "Gaussian noise on measured positions [rad]",
-            [](C& c) -> double& { return c.encoder_noise_std_rad; })
-      .Boolean("plant.friction.enabled", "per-joint viscous, Coulomb and stiction friction of the true arm",
-               [](C& c) -> bool& { return c.friction_enabled; })
-      .Real("plant.friction.scale", non_negative, "multiplies every friction coefficient",
-            [](C& c) -> double& { return c.friction_scale; })
-      .Real("model.mass_scale", ConfigRange{0.1, 10.0},
-            "the fit's starting model: KukaLwr4Chain with every link mass and inertia times this",
-            [](C& c) -> double& { return c.model_mass_scale; })
+          [](C& c, std::int64_t v) { c.seed = v; }, [](const C& c) { return c.seed; });
+  AddKukaDisturbanceKeys<C>(s, [](C& c) -> KukaDisturbances& { return c.disturbances; });
+  s.Real("model.mass_scale", ConfigRange{0.1, 10.0},
+         "the fit's starting model: KukaLwr4Chain with every link mass and inertia times this",
+         [](C& c) -> double& { return c.model_mass_scale; })
       .Real("fit.prior_weight", non_negative, "weight of the prior towards the starting model [(N m)^2]",
             [](C& c) -> double& { return c.prior_weight; })
       .Integer(

@@ -42,14 +42,7 @@ RigidBodyChain ModelChain(const KukaConfig& config, const RigidBodyChain& nomina
 
 ChainPlant::Params TrueArm(const KukaConfig& config) {
   ChainPlant::Params params;
-  if (config.friction_enabled && config.friction_scale > 0.0) {
-    params.friction = KukaLwr4JointFriction();
-    for (JointFriction::Params& f : params.friction) {
-      f.viscous *= config.friction_scale;
-      f.coulomb *= config.friction_scale;
-      f.static_friction *= config.friction_scale;
-    }
-  }
+  params.friction = KukaTrueArmFriction(config.disturbances);
   if (config.payload_mass_kg > 0.0) {
     params.payload = ChainPlant::Payload{config.payload_mass_kg, config.payload_com_m, config.payload_attach_time_sec};
   }
@@ -69,11 +62,11 @@ KukaScenario::KukaScenario(const KukaConfig& config) : config_(config) {
   DiagramBuilder builder;
   auto& sequencer = builder.Add<LqrPolicySequencer>("policy", KukaPolicySequencerParams(config.policy, settings));
   auto& plant = builder.Add<ChainPlant>("arm", chain, TrueArm(config));
-  NoiseInjector::Params encoder = NoiseInjector::GaussianNoise(n, config.encoder_noise_std_rad);
+  NoiseInjector::Params encoder = NoiseInjector::GaussianNoise(n, config.disturbances.encoder_noise_std_rad);
   auto& encoder_noise = builder.Add<NoiseInjector>("encoder_noise", encoder);
   auto& estimator = builder.Add<FiniteDifferenceEstimator>("finite_difference", n, dt);
-  NoiseInjector::Params acceleration = NoiseInjector::GaussianNoise(n, config.acceleration_noise_std);
-  acceleration.relative_std = Eigen::VectorXd::Constant(n, config.acceleration_noise_relative_std);
+  NoiseInjector::Params acceleration = NoiseInjector::GaussianNoise(n, config.disturbances.acceleration_noise_std);
+  acceleration.relative_std = Eigen::VectorXd::Constant(n, config.disturbances.acceleration_noise_relative_std);
   auto& acceleration_noise = builder.Add<NoiseInjector>("acceleration_noise", acceleration);
   auto& true_estimator = builder.Add<FiniteDifferenceEstimator>("true_finite_difference", n, dt);
   const Eigen::VectorXd upper = KukaJointUpperLimitsRad();
@@ -82,8 +75,8 @@ KukaScenario::KukaScenario(const KukaConfig& config) : config_(config) {
   const bool use_offset = config.variant != ControllerVariant::kNone;
   const bool use_gp = config.variant == ControllerVariant::kGpConst;
   auto& torque = builder.Add<Adder>("torque", 1 + (use_offset ? 1 : 0) + (use_gp ? 1 : 0), n);
-  NoiseInjector::Params actuation = NoiseInjector::GaussianNoise(n, config.torque_noise_std_nm);
-  actuation.bias = KukaTorqueBiases(config.seed, config.torque_bias_nm);
+  NoiseInjector::Params actuation = NoiseInjector::GaussianNoise(n, config.disturbances.torque_noise_std_nm);
+  actuation.bias = KukaTorqueBiases(config.seed, config.disturbances.torque_bias_nm);
   auto& torque_noise = builder.Add<NoiseInjector>("torque_noise", actuation);
 
   builder.Connect(plant.output("q"), encoder_noise.input("signal"));

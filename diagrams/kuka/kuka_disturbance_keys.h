@@ -1,0 +1,34 @@
+#pragma once
+/// @file
+/// The configuration keys of KukaDisturbances ("noise.*", "plant.friction.*"), shared by the KUKA kinds.
+
+#include <functional>
+
+#include "diagrams/config_schema.h"
+#include "diagrams/kuka/kuka_disturbances.h"
+
+namespace idlearn {
+
+/// Declares the noise.* and plant.friction.* keys of `schema` on the disturbances `field` returns.
+template <class Config>
+void AddKukaDisturbanceKeys(ConfigSchema<Config>& schema, std::function<KukaDisturbances&(Config&)> field) {
+  const ConfigRange non_negative = ConfigRange::NonNegative();
+  schema
+      .Real("noise.torque_bias_nm", non_negative, "per-joint torque bias drawn from [-b, b] [N m]",
+            [field](Config& c) -> double& { return field(c).torque_bias_nm; })
+      .Real("noise.torque_std_nm", non_negative, "Gaussian torque noise std [N m]",
+            [field](Config& c) -> double& { return field(c).torque_noise_std_nm; })
+      .Real("noise.acceleration_std", non_negative,
+            "a of the acceleration noise a n1 + b |qdd| n2 (n1, n2 independent N(0,1)) [rad/s^2]",
+            [field](Config& c) -> double& { return field(c).acceleration_noise_std; })
+      .Real("noise.acceleration_relative_std", non_negative, "b of the acceleration noise",
+            [field](Config& c) -> double& { return field(c).acceleration_noise_relative_std; })
+      .Real("noise.encoder_std_rad", non_negative, "Gaussian noise on measured positions [rad]",
+            [field](Config& c) -> double& { return field(c).encoder_noise_std_rad; })
+      .Boolean("plant.friction.enabled", "per-joint viscous, Coulomb and stiction friction of the true arm",
+               [field](Config& c) -> bool& { return field(c).friction_enabled; })
+      .Real("plant.friction.scale", non_negative, "multiplies every friction coefficient",
+            [field](Config& c) -> double& { return field(c).friction_scale; });
+}
+
+}  // namespace idlearn
