@@ -59,6 +59,12 @@ TEST(KukaScenarioTest, EveryKeyOfTheSchemaIsDescribedAndInvalidRunsAreRejected) 
                           "plant.payload.attach_time_sec", "offset.step", "gp.window_size"}) {
     EXPECT_NE(help.find(key), std::string::npos) << key;
   }
+  // Disturbances are bounded: an overflowing typo is a configuration error.
+  KukaConfig config;
+  EXPECT_THROWS_MESSAGE(KukaConfigSchema().Find("noise.torque_bias_nm")->set(config, "1e300", "key"), ConfigError,
+                        "[0, 200]");
+  EXPECT_THROWS_MESSAGE(KukaConfigSchema().Find("plant.friction.scale")->set(config, ".nan", "key"), ConfigError,
+                        "[0, 100]");
   KukaConfig bad;
   bad.policy = 7;
   EXPECT_THROWS_MESSAGE(KukaScenario{bad}, std::invalid_argument, "policy must be 1, 2, 3 or 4", "got 7");

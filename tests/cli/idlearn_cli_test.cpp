@@ -15,68 +15,15 @@
 #include <vector>
 
 #include "diagrams/cli/embedded_scenarios.h"
+#include "tests/cli/idlearn_program_fixture.h"
 
 namespace idlearn {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream stream(path);
-  std::stringstream text;
-  text << stream.rdbuf();
-  return text.str();
-}
-
-/// Output of one invocation of the program.
-struct Invocation {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-/// A fresh scratch directory, removed with everything in it at the end of the test.
-class CliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    binary_ = fs::path(IDLEARN_BINARY_DIR) / "bin" / "idlearn";
-    ASSERT_TRUE(fs::exists(binary_)) << binary_ << " is not built (make idlearn)";
-    static int counter = 0;
-    scratch_ = fs::temp_directory_path() /
-               ("idlearn_cli_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(scratch_);
-    fs::create_directories(scratch_);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(scratch_, ignored);
-  }
-
-  /// Runs the program with `arguments` (each passed as one shell word) from the scratch directory.
-  Invocation Invoke(const std::vector<std::string>& arguments) {
-    std::string command = "cd '" + scratch_.string() + "' && '" + binary_.string() + "'";
-    for (const std::string& argument : arguments) command += " '" + argument + "'";
-    const fs::path out = scratch_ / "stdout.txt", err = scratch_ / "stderr.txt";
-    command += " >'" + out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    Invocation result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = ReadFile(out);
-    result.err = ReadFile(err);
-    fs::remove(out);
-    fs::remove(err);
-    return result;
-  }
-
-  /// Names of the entries of `directory`.
-  static std::set<std::string> Entries(const fs::path& directory) {
-    std::set<std::string> names;
-    for (const auto& entry : fs::directory_iterator(directory)) names.insert(entry.path().filename().string());
-    return names;
-  }
-
-  fs::path binary_;
-  fs::path scratch_;
-};
+using testing::Invocation;
+using testing::ReadFile;
+using CliTest = testing::IdlearnProgramTest;
 
 TEST_F(CliTest, OutOfRangeOverrideIsAUsageErrorAndWritesNothing) {
   const fs::path out = scratch_ / "out";

@@ -14,56 +14,15 @@
 #include <vector>
 
 #include "plants/urdf_chain_reader.h"
+#include "tests/cli/idlearn_program_fixture.h"
 
 namespace idlearn {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream stream(path);
-  std::stringstream text;
-  text << stream.rdbuf();
-  return text.str();
-}
-
-struct Invocation {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-class KukaFitCliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    binary_ = fs::path(IDLEARN_BINARY_DIR) / "bin" / "idlearn";
-    ASSERT_TRUE(fs::exists(binary_)) << binary_ << " is not built (make idlearn)";
-    static int counter = 0;
-    scratch_ = fs::temp_directory_path() /
-               ("idlearn_kuka_fit_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(scratch_);
-    fs::create_directories(scratch_);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(scratch_, ignored);
-  }
-  Invocation Invoke(const std::vector<std::string>& arguments) {
-    std::string command = "cd '" + scratch_.string() + "' && '" + binary_.string() + "'";
-    for (const std::string& argument : arguments) command += " '" + argument + "'";
-    const fs::path out = scratch_ / "stdout.txt", err = scratch_ / "stderr.txt";
-    command += " >'" + out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    Invocation result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = ReadFile(out);
-    result.err = ReadFile(err);
-    fs::remove(out);
-    fs::remove(err);
-    return result;
-  }
-  fs::path binary_;
-  fs::path scratch_;
-};
+using testing::Invocation;
+using testing::ReadFile;
+using KukaFitCliTest = testing::IdlearnProgramTest;
 
 TEST_F(KukaFitCliTest, FitRbdWritesTheFittedModelAndTheKukaStudyRunsWithIt) {
   const fs::path out = scratch_ / "fit";
@@ -105,11 +64,13 @@ TEST_F(KukaFitCliTest, ErrorsWriteNothing) {
   const Invocation other_kind = Invoke({"fit-rbd", "kuka_single", "--out", out.string()});
   EXPECT_EQ(other_kind.exit_code, 2);
   EXPECT_NE(other_kind.err.find("fit-rbd runs kuka_fit scenarios"), std::string::npos) << other_kind.err;
-  const Invocation non_finite = Invoke({"fit-rbd", "kuka_fit", "--set", "duration_sec=0.1", "--set",
-                                        "noise.acceleration_relative_std=1e308", "--out", out.string()});
-  EXPECT_EQ(non_finite.exit_code, 1);
-  EXPECT_NE(non_finite.err.find("rigid-body fit rejected the samples"), std::string::npos) << non_finite.err;
-  EXPECT_NE(non_finite.err.find("not finite"), std::string::npos) << non_finite.err;
+  // A noise level that would overflow the samples is refused at load (the fit's own rejection of
+  // non-finite samples: KukaExcitationExperimentTest).
+  const Invocation overflowing = Invoke({"fit-rbd", "kuka_fit", "--set", "duration_sec=0.1", "--set",
+                                         "noise.acceleration_relative_std=1e308", "--out", out.string()});
+  EXPECT_EQ(overflowing.exit_code, 2);
+  EXPECT_NE(overflowing.err.find("noise.acceleration_relative_std"), std::string::npos) << overflowing.err;
+  EXPECT_NE(overflowing.err.find("[0, 10]"), std::string::npos) << overflowing.err;
   EXPECT_FALSE(fs::exists(out));
 
   const Invocation missing = Invoke(
