@@ -33,11 +33,9 @@ void NoiseInjector::CalcCorrupted(const BlockContext& context, VectorView out) c
   const std::uint64_t seed = context.random_seed();
   const auto tick = static_cast<std::uint64_t>(context.tick());
   for (Eigen::Index i = 0; i < u.size(); ++i) {
+    const double std_dev = params_.std[i] + params_.relative_std[i] * std::abs(u[i]);
     double value = u[i] + params_.bias[i];
-    if (params_.std[i] > 0.0) value += params_.std[i] * CounterBasedNormal(seed, tick, 2 * i);
-    if (params_.relative_std[i] > 0.0) {
-      value += params_.relative_std[i] * std::abs(u[i]) * CounterBasedNormal(seed, tick, 2 * i + 1);
-    }
+    if (std_dev > 0.0) value += std_dev * CounterBasedNormal(seed, tick, 2 * i);
     out[i] = value;
   }
 }

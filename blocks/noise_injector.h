@@ -9,9 +9,10 @@
 namespace idlearn {
 
 /// Adds to its input, per component i and tick k:
-///   y_i = u_i + bias_i + std_i * n1 + relative_std_i * |u_i| * n2,   n1, n2 ~ N(0, 1) independent.
-/// The absolute term models position noise (the planar study) or torque noise; the bias a torque bias;
-/// the relative term noise proportional to the signal's magnitude (acceleration noise of the KUKA study).
+///   y_i = u_i + bias_i + (std_i + relative_std_i * |u_i|) * n,   n ~ N(0, 1),
+/// i.e. zero-mean Gaussian noise whose standard deviation is a + b |u| (a = std_i, b = relative_std_i).
+/// The absolute part models position noise (the planar study) or torque noise; the bias a torque bias;
+/// the relative part noise that grows with the signal's magnitude (acceleration noise of the KUKA study).
 /// Samples are a function of (Context seed, block, tick, component) only: reproducible, stateless and
 /// identical however often a tick is evaluated. Units are those of the signal.
 class NoiseInjector final : public Block {

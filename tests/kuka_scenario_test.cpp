@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -32,6 +33,33 @@ TEST(KukaScenarioTest, ARunTracksWithFiniteMetricsAndCountsItsEvents) {
   EXPECT_GT(result.real_time_factor, 0.0);
   // The measured acceleration carries the noise: its error is the larger one.
   EXPECT_GT(result.tracking_error_acceleration_measured, result.tracking_error_acceleration);
+}
+
+TEST(KukaScenarioTest, PerJointMetricsAverageToTheTotalsAndTheCsvLogHasEveryTick) {
+  KukaConfig config = ShortRun(ControllerVariant::kGpConst);
+  config.duration_sec = 0.2;
+  config.log_csv = true;
+  const KukaRunResult r = KukaScenario(config).Run();
+  ASSERT_EQ(r.tracking_error_acceleration_per_joint.size(), 7);
+  ASSERT_EQ(r.mean_abs_offset_per_joint.size(), 7);
+  ASSERT_EQ(r.mean_abs_gp_feedforward_per_joint.size(), 7);
+  // Every joint has as many ticks: the total mean is the mean of the joints' means.
+  EXPECT_NEAR(r.tracking_error_acceleration_per_joint.mean(), r.tracking_error_acceleration, 1e-12);
+  EXPECT_NEAR(r.mean_abs_offset_per_joint.mean(), r.mean_abs_offset, 1e-12);
+  EXPECT_NEAR(r.mean_abs_gp_feedforward_per_joint.mean(), r.mean_abs_gp_feedforward, 1e-12);
+  // Header + rows 0..200 (each tick and the state after the last).
+  const std::string header = r.csv_log.substr(0, r.csv_log.find('\n'));
+  for (const char* column :
+       {"time_sec", "q[6]", "qdot[0]", "goal[3]", "qdd_desired[6]", "qdd_true[0]", "w[6]", "psi[6]"}) {
+    EXPECT_NE(header.find(column), std::string::npos) << column << " in " << header;
+  }
+  EXPECT_EQ(std::count(r.csv_log.begin(), r.csv_log.end(), '\n'), 1 + 201);
+  // Without the flag the result carries no log; without a GP no per-joint Psi.
+  config.log_csv = false;
+  config.variant = ControllerVariant::kConst;
+  const KukaRunResult quiet = KukaScenario(config).Run();
+  EXPECT_TRUE(quiet.csv_log.empty());
+  EXPECT_EQ(quiet.mean_abs_gp_feedforward_per_joint.size(), 0);
 }
 
 TEST(KukaScenarioTest, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {

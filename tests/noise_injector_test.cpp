@@ -141,8 +141,8 @@ TEST(NoiseInjectorTest, BiasShiftsTheMeanAndRelativeStdScalesWithTheSignal) {
   ExpectGaussian(y.col(1).array() - (-3.0 - 0.2), 0.1 * 3.0, "relative, u = -3");
   // u = 0: no relative noise at all, only the bias.
   EXPECT_TRUE((y.col(2).array() == 1.0).all());
-  // Both terms, independent: variance std^2 + (relative_std |u|)^2 = 0.09 + 0.04.
-  ExpectGaussian(y.col(3).array() + 0.5, std::sqrt(0.09 + 0.04), "absolute + relative");
+  // Both terms: one Gaussian of std a + b |u| = 0.3 + 0.4 * 0.5 (the KUKA study's acceleration noise).
+  ExpectGaussian(y.col(3).array() + 0.5, 0.3 + 0.4 * 0.5, "absolute + relative");
 }
 
 TEST(NoiseInjectorTest, ZeroStdPassesTheSignalThroughExactly) {

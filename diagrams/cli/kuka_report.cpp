@@ -71,6 +71,13 @@ std::string Table(const std::string& title, const std::vector<KukaRunResult>& re
   return out;
 }
 
+/// A per-joint vector as a JSON array (empty when the quantity does not exist in the run).
+nlohmann::ordered_json PerJoint(const Eigen::VectorXd& values) {
+  nlohmann::ordered_json array = nlohmann::ordered_json::array();
+  for (Eigen::Index i = 0; i < values.size(); ++i) array.push_back(values[i]);
+  return array;
+}
+
 }  // namespace
 
 std::string KukaSummaryJson(const KukaScenarioFile& file, const std::vector<KukaRunResult>& results,
@@ -98,10 +105,13 @@ std::string KukaSummaryJson(const KukaScenarioFile& file, const std::vector<Kuka
     run["learning_rate"] = r.config.learning_rate;
     run["seed"] = r.config.seed;
     run["tracking_error_acceleration"] = r.tracking_error_acceleration;
+    run["tracking_error_acceleration_per_joint"] = PerJoint(r.tracking_error_acceleration_per_joint);
     run["tracking_error_acceleration_measured"] = r.tracking_error_acceleration_measured;
     run["tracking_error_position"] = r.tracking_error_position;
     run["mean_abs_offset"] = r.mean_abs_offset;
+    run["mean_abs_offset_per_joint"] = PerJoint(r.mean_abs_offset_per_joint);
     run["mean_abs_gp_feedforward"] = r.mean_abs_gp_feedforward;
+    run["mean_abs_gp_feedforward_per_joint"] = PerJoint(r.mean_abs_gp_feedforward_per_joint);
     run["max_abs_torque"] = r.max_abs_torque;
     run["policy_switches"] = r.policy_switches;
     run["timeouts"] = r.timeouts;

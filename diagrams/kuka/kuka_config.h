@@ -48,6 +48,8 @@ struct KukaConfig {
   /// KukaLwr4Chain().
   std::string model_urdf;
 
+  bool log_csv = false;  ///< keep the per-tick log as CSV text in the result (written as DIR/runNNNN_*.csv)
+
   GaussianProcessErrorModel::Params gp;  ///< window, kappa, epsilon, steps, bounds
   IntegratorSettings integrator;         ///< SUNDIALS method for the arm
 };

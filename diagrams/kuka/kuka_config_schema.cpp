@@ -71,6 +71,7 @@ ConfigSchema<KukaConfig> MakeKukaConfigSchema() {
             [](C& c) -> std::string& { return c.model_urdf; });
   AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
   AddIntegratorKeys<C>(s, [](C& c) -> IntegratorSettings& { return c.integrator; });
+  s.Boolean("log_csv", "write a CSV log per run into the output directory", [](C& c) -> bool& { return c.log_csv; });
   s.CrossCheck(CheckKukaCombination);
   return s;
 }

@@ -21,9 +21,10 @@ void AddKukaDisturbanceKeys(ConfigSchema<Config>& schema, std::function<KukaDist
       .Real("noise.torque_std_nm", torque, "Gaussian torque noise std [N m]",
             [field](Config& c) -> double& { return field(c).torque_noise_std_nm; })
       .Real("noise.acceleration_std", ConfigRange{0.0, 1e3},
-            "a of the acceleration noise a n1 + b |qdd| n2 (n1, n2 independent N(0,1)) [rad/s^2]",
+            "a of the acceleration noise, Gaussian with std a + b |qdd| [rad/s^2]",
             [field](Config& c) -> double& { return field(c).acceleration_noise_std; })
-      .Real("noise.acceleration_relative_std", ConfigRange{0.0, 10.0}, "b of the acceleration noise",
+      .Real("noise.acceleration_relative_std", ConfigRange{0.0, 10.0},
+            "b of the acceleration noise (std a + b |qdd|) [1]",
             [field](Config& c) -> double& { return field(c).acceleration_noise_relative_std; })
       .Real("noise.encoder_std_rad", ConfigRange{0.0, 1.0}, "Gaussian noise on measured positions [rad]",
             [field](Config& c) -> double& { return field(c).encoder_noise_std_rad; })

@@ -2,7 +2,9 @@
 /// @file
 /// What one run of the KUKA study measured.
 
+#include <Eigen/Core>
 #include <cstdint>
+#include <string>
 
 #include "diagrams/kuka/kuka_config.h"
 
@@ -16,14 +18,17 @@ struct KukaRunResult {
   double tracking_error_acceleration = 0.0;
   /// the same with the measured (noisy) acceleration the learners see [rad/s^2].
   double tracking_error_acceleration_measured = 0.0;
-  double tracking_error_position = 0.0;     ///< mean |q - goal| [rad] (how far from the current goal)
-  double mean_abs_offset = 0.0;             ///< mean |w| [N m]: Table III's quantity
-  double mean_abs_gp_feedforward = 0.0;     ///< mean |Psi| [N m]
-  double max_abs_torque = 0.0;              ///< max |tau| commanded [N m]
-  std::int64_t policy_switches = 0;         ///< goal changes of the LQR sequencer
-  std::int64_t timeouts = 0;                ///< goal changes by timeout
-  std::int64_t joint_limit_violations = 0;  ///< ticks with a joint outside its position limits
-  std::int64_t rejected_samples = 0;        ///< non-finite measurements rejected by the learners
+  Eigen::VectorXd tracking_error_acceleration_per_joint;  ///< the same per joint [rad/s^2]
+  double tracking_error_position = 0.0;                   ///< mean |q - goal| [rad] (how far from the current goal)
+  double mean_abs_offset = 0.0;                           ///< mean |w| [N m]: Table III's quantity
+  Eigen::VectorXd mean_abs_offset_per_joint;              ///< mean |w| per joint [N m] (empty without an offset)
+  double mean_abs_gp_feedforward = 0.0;                   ///< mean |Psi| [N m]
+  Eigen::VectorXd mean_abs_gp_feedforward_per_joint;      ///< mean |Psi| per joint [N m] (empty without the GP)
+  double max_abs_torque = 0.0;                            ///< max |tau| commanded [N m]
+  std::int64_t policy_switches = 0;                       ///< goal changes of the LQR sequencer
+  std::int64_t timeouts = 0;                              ///< goal changes by timeout
+  std::int64_t joint_limit_violations = 0;                ///< ticks with a joint outside its position limits
+  std::int64_t rejected_samples = 0;                      ///< non-finite measurements rejected by the learners
   std::int64_t accepted_hyperparameter_updates = 0;
   std::int64_t rejected_hyperparameter_updates = 0;
   std::int64_t ticks = 0;
@@ -32,6 +37,7 @@ struct KukaRunResult {
   double tick_median_us = 0.0;    ///< median wall time of one Simulator::Step [us]
   double tick_p99_us = 0.0;
   double tick_max_us = 0.0;
+  std::string csv_log;  ///< the per-tick log (time, q, goal, qdd_*, tau, w, psi) if config.log_csv
 };
 
 }  // namespace idlearn

@@ -149,6 +149,7 @@ KukaRunResult KukaScenario::Run() const {
 
   SignalLogger log(static_cast<int>(ticks) + 1);
   log.AddSignal(plant_->output("q"), "q");
+  log.AddSignal(plant_->output("qdot"), "qdot");
   log.AddSignal(goal_, "goal");
   log.AddSignal(desired_acceleration_, "qdd_desired");
   log.AddSignal(measured_acceleration_, "qdd_measured");
@@ -166,7 +167,9 @@ KukaRunResult KukaScenario::Run() const {
   result.ticks = ticks;
   // qdd at tick k+1 is the acceleration of tick k: pair it with the desired value of tick k (ticks 0..K-1).
   const auto desired = log.Signal("qdd_desired").topRows(ticks);
-  result.tracking_error_acceleration = (desired - log.Signal("qdd_true").middleRows(1, ticks)).cwiseAbs().mean();
+  const Eigen::MatrixXd acceleration_error = (desired - log.Signal("qdd_true").middleRows(1, ticks)).cwiseAbs();
+  result.tracking_error_acceleration = acceleration_error.mean();
+  result.tracking_error_acceleration_per_joint = acceleration_error.colwise().mean().transpose();
   result.tracking_error_acceleration_measured =
       (desired - log.Signal("qdd_measured").middleRows(1, ticks)).cwiseAbs().mean();
   result.tracking_error_position =
@@ -175,14 +178,17 @@ KukaRunResult KukaScenario::Run() const {
   const Context& context = simulator.context();
   if (offset_) {
     result.mean_abs_offset = log.Signal("w").topRows(ticks).cwiseAbs().mean();
+    result.mean_abs_offset_per_joint = log.Signal("w").topRows(ticks).cwiseAbs().colwise().mean().transpose();
     result.rejected_samples += offset_->RejectedSamples(context);
   }
   if (gp_) {
     result.mean_abs_gp_feedforward = log.Signal("psi").topRows(ticks).cwiseAbs().mean();
+    result.mean_abs_gp_feedforward_per_joint = log.Signal("psi").topRows(ticks).cwiseAbs().colwise().mean().transpose();
     result.rejected_samples += gp_->RejectedSamples(context);
     result.accepted_hyperparameter_updates = gp_->AcceptedUpdates(context);
     result.rejected_hyperparameter_updates = gp_->RejectedUpdates(context);
   }
+  if (config_.log_csv) result.csv_log = log.ToCsv();
   result.policy_switches = sequencer_->Switches(context);
   result.timeouts = sequencer_->Timeouts(context);
   result.joint_limit_violations = limits_->ViolationTicks(context);
