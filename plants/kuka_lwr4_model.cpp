@@ -13,6 +13,15 @@ const std::string& KukaLwr4Urdf() {
 
 RigidBodyChain KukaLwr4Chain() { return ReadUrdfChain(KukaLwr4Urdf(), "kuka_lwr4"); }
 
+const std::string& KukaLwr4FittedUrdf() {
+  static const std::string text =
+#include "kuka_lwr4_fitted_urdf.inc"
+      ;
+  return text;
+}
+
+RigidBodyChain KukaLwr4FittedChain() { return ReadUrdfChain(KukaLwr4FittedUrdf(), "kuka_lwr4_fitted"); }
+
 std::vector<JointFriction::Params> KukaLwr4JointFriction() {
   constexpr double kViscous[7] = {0.674, 0.747, 0.308, 0.842, 0.838, 0.233, 0.193};  // N m s/rad
   constexpr double kCoulomb[7] = {1.0, 1.0, 0.6, 0.6, 0.3, 0.15, 0.1};               // N m

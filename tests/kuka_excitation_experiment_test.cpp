@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <stdexcept>
 
 #include "diagrams/kuka/kuka_fit.h"
 #include "diagrams/kuka/kuka_policies.h"
 #include "plants/kuka_lwr4_model.h"
+#include "plants/provided_robots.h"
 #include "solvers/rigid_body_regressor.h"
 #include "tests/error_message_assertions.h"
 
@@ -125,6 +127,38 @@ TEST(KukaExcitationExperimentTest, StartChainScalesEveryLink) {
     EXPECT_EQ(start.joints[j].link.inertia_com, 0.5 * nominal.joints[j].link.inertia_com);
   }
   EXPECT_THROWS_MESSAGE(KukaFitStartChain(0.0), std::invalid_argument, "mass_scale", "> 0");
+}
+
+}  // namespace
+}  // namespace idlearn
+
+namespace idlearn {
+namespace {
+
+TEST(KukaExcitationExperimentTest, TheShippedFittedModelPredictsAFreshExperimentNearlyAsWellAsTheTrueRigidBody) {
+  // A new experiment (another seed and frequency than the fit's) on the true arm with friction and noise.
+  KukaFitConfig config;
+  config.duration_sec = 3.0;
+  config.base_frequency_hz = 0.3;
+  config.seed = 7;
+  const InverseDynamicsSamples samples = KukaExcitationExperiment(config).Run();
+  const auto rms = [&samples](const RigidBodyChain& chain) { return RowRms(samples.tau - Torques(chain, samples, 0)); };
+  const RigidBodyChain fitted = LoadRobotChain("kuka_lwr4_fitted");
+  const Eigen::VectorXd fitted_rms = rms(fitted);
+  const Eigen::VectorXd start_rms = rms(KukaFitStartChain(config.model_mass_scale));
+  const Eigen::VectorXd true_rms = rms(KukaLwr4Chain());  // friction, bias and noise only
+  std::cout << "torque RMS [N m] fitted " << fitted_rms.transpose() << "\n  start " << start_rms.transpose()
+            << "\n  true rigid body " << true_rms.transpose() << "\n";
+  EXPECT_LT(fitted_rms.norm(), 0.5 * start_rms.norm());
+  EXPECT_LT(fitted_rms.norm(), 1.25 * true_rms.norm());
+  // Same kinematics as the arm, physically consistent links not equal to the arm's.
+  const RigidBodyChain arm = KukaLwr4Chain();
+  ASSERT_EQ(fitted.num_joints(), 7);
+  for (int j = 0; j < 7; ++j) {
+    EXPECT_EQ(fitted.joints[j].name, arm.joints[j].name);
+    EXPECT_GT(fitted.joints[j].link.mass_kg, 0.1 * arm.joints[j].link.mass_kg) << "joint " << j + 1;
+    EXPECT_NE(fitted.joints[j].link.mass_kg, arm.joints[j].link.mass_kg);
+  }
 }
 
 }  // namespace

@@ -13,14 +13,13 @@
 #include <vector>
 
 #include "plants/chain_inverse_dynamics_model.h"
-#include "plants/kuka_lwr4_model.h"
+#include "plants/provided_robots.h"
 #include "plants/urdf_chain_reader.h"
 
 namespace idlearn {
 namespace {
 
 constexpr int kExitUsageError = 2;
-constexpr const char* kProvidedRobot = "kuka_lwr4";
 
 /// Parses "a,b,c" into `count` finite numbers; an empty text is `count` zeros. Throws
 /// std::invalid_argument naming `option`.
@@ -53,13 +52,20 @@ Eigen::VectorXd ParseVector(const std::string& text, const std::string& option, 
   return Eigen::Map<const Eigen::VectorXd>(values.data(), count);
 }
 
-RigidBodyChain LoadRobot(const std::string& robot) {
-  if (robot == kProvidedRobot) return KukaLwr4Chain();
-  if (!std::filesystem::is_regular_file(robot)) {
-    throw std::invalid_argument("robot '" + robot + "' is neither a provided robot (" + kProvidedRobot +
-                                ") nor a readable URDF file");
+/// "kuka_lwr4, kuka_lwr4_fitted"
+std::string ProvidedRobotList() {
+  std::string names;
+  for (const std::string& name : ProvidedRobotNames()) names += (names.empty() ? "" : ", ") + name;
+  return names;
+}
+
+RigidBodyChain LoadRobot(const DynamicsRequest& request) {
+  const RigidBodyChain robot = LoadRobotChain(request.robot);
+  if (request.params.empty()) return robot;
+  if (!std::filesystem::is_regular_file(request.params)) {
+    throw std::invalid_argument("--params '" + request.params + "' is not a readable file");
   }
-  return ReadUrdfChainFile(robot);
+  return WithLinkInertials(robot, ReadUrdfChainFile(request.params), request.params);
 }
 
 std::vector<double> ToStd(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
@@ -71,18 +77,21 @@ CLI::App* AddDynamicsCommand(CLI::App& app, DynamicsRequest& request) {
       "dynamics",
       "Print the rigid-body model of a robot at one state as JSON: tau = M(q) qdd + h(q, qdot), M(q), and the "
       "gravity torque holding the arm at q (gravity 9.81 m/s^2 along the base's -z, no friction)");
-  command->add_option("robot", request.robot, std::string("Provided robot (") + kProvidedRobot + ") or a URDF path")
+  command->add_option("robot", request.robot, "Provided robot (" + ProvidedRobotList() + ") or a URDF path")
       ->required();
   command->add_option("--q", request.q, "Joint positions, comma-separated (rad or m), one per joint")->required();
   command->add_option("--qdot", request.qdot, "Joint velocities, comma-separated (rad/s or m/s; default 0)");
   command->add_option("--qdd", request.qdd, "Joint accelerations, comma-separated (rad/s^2 or m/s^2; default 0)");
+  command->add_option("--params", request.params,
+                      "URDF whose link inertials (mass, COM, inertia) replace the robot's, e.g. the fitted_model.urdf "
+                      "of fit-rbd (same joints)");
   return command;
 }
 
 int RunDynamicsCommand(const DynamicsRequest& request, std::ostream& out, std::ostream& err) {
   nlohmann::ordered_json result;  // keys in the documented order
   try {
-    const ChainInverseDynamicsModel model(LoadRobot(request.robot));
+    const ChainInverseDynamicsModel model(LoadRobot(request));
     const int n = model.num_joints();
     const Eigen::VectorXd q = ParseVector(request.q, "--q", n);
     const Eigen::VectorXd qdot = ParseVector(request.qdot, "--qdot", n);

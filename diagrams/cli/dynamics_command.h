@@ -13,10 +13,11 @@ namespace idlearn {
 
 /// The command line of `idlearn dynamics`, as given (the joint vectors as comma-separated text).
 struct DynamicsRequest {
-  std::string robot;  ///< "kuka_lwr4" (the provided model) or the path of a URDF file
-  std::string q;      ///< joint positions, rad or m, e.g. "0,0.5,0,-1,0,0.3,0"
-  std::string qdot;   ///< joint velocities, rad/s or m/s (empty: zero)
-  std::string qdd;    ///< joint accelerations, rad/s^2 or m/s^2 (empty: zero)
+  std::string robot;   ///< a provided robot (ProvidedRobotNames()) or the path of a URDF file
+  std::string q;       ///< joint positions, rad or m, e.g. "0,0.5,0,-1,0,0.3,0"
+  std::string qdot;    ///< joint velocities, rad/s or m/s (empty: zero)
+  std::string qdd;     ///< joint accelerations, rad/s^2 or m/s^2 (empty: zero)
+  std::string params;  ///< URDF whose link inertials replace the robot's (empty: none)
 };
 
 /// Adds the `dynamics` subcommand to `app`, filling `request` when parsed; returns the subcommand.

@@ -43,9 +43,9 @@ struct KukaConfig {
   Eigen::Vector3d payload_com_m = Eigen::Vector3d(0.0, 0.0, 0.05);  ///< in the flange frame [m]
   double payload_attach_time_sec = 0.0;                             ///< when the payload is attached [s]
 
-  /// The controller's rigid-body model (feedforward, offset step, GP prior): a URDF file of a 7-joint chain, e.g. the
-  /// fitted_model.urdf of `idlearn fit-rbd`; empty = the nominal KukaLwr4Chain(). The true arm is always
-  /// KukaLwr4Chain().
+  /// The controller's rigid-body model (feedforward, offset step, GP target): a provided robot ("kuka_lwr4_fitted",
+  /// the fitted baseline the provided scenarios use; "kuka_lwr4") or a URDF file of a 7-joint chain, e.g. the
+  /// fitted_model.urdf of `idlearn fit-rbd`; empty = KukaLwr4Chain(). The true arm is always KukaLwr4Chain().
   std::string model_urdf;
 
   bool log_csv = false;  ///< keep the per-tick log as CSV text in the result (written as DIR/runNNNN_*.csv)

@@ -9,7 +9,7 @@
 #include "diagrams/integrator_config_keys.h"
 #include "diagrams/kuka/kuka_disturbance_keys.h"
 #include "diagrams/kuka/kuka_policies.h"
-#include "plants/urdf_chain_reader.h"
+#include "plants/provided_robots.h"
 
 namespace idlearn {
 namespace {
@@ -20,7 +20,7 @@ void CheckKukaCombination(const KukaConfig& c, const std::string& source) {
   if (ticks < 2) throw ConfigError(source + ": duration_sec must be at least two control periods");
   if (!c.model_urdf.empty()) {
     try {
-      const RigidBodyChain model = ReadUrdfChainFile(c.model_urdf);
+      const RigidBodyChain model = LoadRobotChain(c.model_urdf);
       if (model.num_joints() != kKukaJoints) {
         throw std::invalid_argument("'" + c.model_urdf + "' has " + std::to_string(model.num_joints()) +
                                     " moving joints, the KUKA LWR 4+ has " + std::to_string(kKukaJoints));
@@ -66,8 +66,8 @@ ConfigSchema<KukaConfig> MakeKukaConfigSchema() {
       .Real("plant.payload.attach_time_sec", non_negative, "time the payload is attached [s]",
             [](C& c) -> double& { return c.payload_attach_time_sec; })
       .Text("model.urdf",
-            "URDF file of the controller's rigid-body model (7 joints, e.g. a fitted_model.urdf); '' = the nominal "
-            "KukaLwr4Chain",
+            "the controller's rigid-body model: kuka_lwr4_fitted (the fitted baseline), kuka_lwr4 (the true arm's "
+            "rigid body) or a URDF file of 7 joints (e.g. a fitted_model.urdf); '' = kuka_lwr4",
             [](C& c) -> std::string& { return c.model_urdf; });
   AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
   AddIntegratorKeys<C>(s, [](C& c) -> IntegratorSettings& { return c.integrator; });

@@ -19,7 +19,7 @@
 #include "diagrams/kuka/kuka_torque_biases.h"
 #include "plants/chain_inverse_dynamics_model.h"
 #include "plants/kuka_lwr4_model.h"
-#include "plants/urdf_chain_reader.h"
+#include "plants/provided_robots.h"
 #include "solvers/percentiles.h"
 
 namespace idlearn {
@@ -29,7 +29,7 @@ namespace {
 RigidBodyChain ModelChain(const KukaConfig& config, const RigidBodyChain& nominal) {
   if (config.model_urdf.empty()) return nominal;
   try {
-    RigidBodyChain model = ReadUrdfChainFile(config.model_urdf);
+    RigidBodyChain model = LoadRobotChain(config.model_urdf);
     if (model.num_joints() != kKukaJoints) {
       throw std::invalid_argument("'" + config.model_urdf + "' has " + std::to_string(model.num_joints()) +
                                   " moving joints, the KUKA LWR 4+ has " + std::to_string(kKukaJoints));

@@ -5,3 +5,5 @@ policy: 1
 variant: GP+CONST
 learning_rate: 0.01
 duration_sec: 20.0
+model:
+  urdf: kuka_lwr4_fitted  # the fitted baseline (plants/models/kuka_lwr4_fitted.urdf)

@@ -8,6 +8,8 @@ name: kuka_tables
 scenario: kuka
 duration_sec: 20.0
 control_period_sec: 0.001
+model:
+  urdf: kuka_lwr4_fitted  # the fitted baseline (plants/models/kuka_lwr4_fitted.urdf)
 offset:
   step: inertia_weighted
   smoothing: 1.0

@@ -74,6 +74,32 @@ TEST(DynamicsCommandTest, ReadsAUrdfPath) {
   EXPECT_EQ(from_file.out, provided.out);
 }
 
+TEST(DynamicsCommandTest, ParamsReplaceTheLinkInertialsAndTheFittedModelIsProvided) {
+  // --params with the fitted model's URDF on the nominal robot gives the provided fitted model's output, which
+  // differs from the nominal one's (other masses), and equals the library's fitted chain.
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("dynamics_params_test_" + std::to_string(::getpid()) + ".urdf"))
+          .string();
+  { std::ofstream(path) << KukaLwr4FittedUrdf(); }
+  const std::string q = "0.1,0.5,-0.2,-1,0.3,0.3,0.7";
+  const Result with_params = RunDynamics({"kuka_lwr4", q, "0.2,0,0,0,0,0,1", "1,0,0,0,0,0,0", path});
+  const Result fitted = RunDynamics({"kuka_lwr4_fitted", q, "0.2,0,0,0,0,0,1", "1,0,0,0,0,0,0"});
+  const Result nominal = RunDynamics({"kuka_lwr4", q, "0.2,0,0,0,0,0,1", "1,0,0,0,0,0,0"});
+  std::remove(path.c_str());
+  ASSERT_EQ(with_params.exit_code, 0) << with_params.err;
+  ASSERT_EQ(fitted.exit_code, 0) << fitted.err;
+  EXPECT_EQ(with_params.out, fitted.out);
+  EXPECT_NE(fitted.out, nominal.out);
+  const ChainInverseDynamicsModel library(KukaLwr4FittedChain());
+  Eigen::VectorXd qv(7), qdot = Eigen::VectorXd::Zero(7), qdd = Eigen::VectorXd::Zero(7);
+  qv << 0.1, 0.5, -0.2, -1, 0.3, 0.3, 0.7;
+  qdot[0] = 0.2;
+  qdot[6] = 1.0;
+  qdd[0] = 1.0;
+  const Eigen::VectorXd expected = library.CalcTorque(qv, qdot, qdd);
+  EXPECT_LT((ToEigen(nlohmann::json::parse(fitted.out).at("tau")) - expected).cwiseAbs().maxCoeff(), 1e-12);
+}
+
 TEST(DynamicsCommandTest, BadInputIsExitCode2WithNothingOnStdout) {
   struct Case {
     DynamicsRequest request;
@@ -86,7 +112,10 @@ TEST(DynamicsCommandTest, BadInputIsExitCode2WithNothingOnStdout) {
       {{"kuka_lwr4", "0,0,zero,0,0,0,0", "", ""}, "--q: 'zero' (entry 3) is not a finite number"},
       {{"kuka_lwr4", "0,0,0,0,0,0,nan", "", ""}, "--q: 'nan' (entry 7) is not a finite number"},
       {{"kuka_lwr4", "0,0,,0,0,0,0", "", ""}, "--q: '' (entry 3)"},
-      {{"puma560", "0", "", ""}, "robot 'puma560' is neither a provided robot (kuka_lwr4) nor a readable URDF"},
+      {{"puma560", "0", "", ""},
+       "robot 'puma560' is neither a provided robot (kuka_lwr4, kuka_lwr4_fitted) nor a readable URDF"},
+      {{"kuka_lwr4", "0,0,0,0,0,0,0", "", "", "no_such_params.urdf"},
+       "--params 'no_such_params.urdf' is not a readable"},
   };
   for (const Case& c : cases) {
     const Result r = RunDynamics(c.request);
