@@ -11,11 +11,20 @@
 namespace idlearn {
 namespace {
 
-/// Scratch of the inertia-weighted step: M_hat e = tau(q, 0, e) - tau(q, 0, 0).
+/// Scratch of the inertia-weighted step: M_hat e = tau(q, 0, e) - tau(q, 0, 0), and the (q, e) it was last
+/// computed for: the output and the update of a tick evaluate the same step, so the second reuses it.
 struct WeightedStepWorkspace final : BlockWorkspace {
   explicit WeightedStepWorkspace(int n)
-      : zero(Eigen::VectorXd::Zero(n)), error(n), torque_with_error(n), torque_at_rest(n), step(n) {}
+      : zero(Eigen::VectorXd::Zero(n)),
+        error(n),
+        torque_with_error(n),
+        torque_at_rest(n),
+        step(n),
+        step_q(n),
+        step_error(n) {}
   Eigen::VectorXd zero, error, torque_with_error, torque_at_rest, step;
+  Eigen::VectorXd step_q, step_error;  ///< the arguments of `step`
+  bool has_step = false;
   std::unique_ptr<BlockWorkspace> model;
 };
 
@@ -80,9 +89,14 @@ bool OffsetAdapter::Advance(const BlockContext& context, double* raw, double* ap
     auto& ws = context.workspace<WeightedStepWorkspace>();
     const auto q = context.discrete_state(previous_q_);
     ws.error = qdd_desired - qdd_actual;
-    step_model_->CalcTorque(q, ws.zero, ws.error, ws.torque_with_error, ws.model.get());
-    step_model_->CalcTorque(q, ws.zero, ws.zero, ws.torque_at_rest, ws.model.get());
-    ws.step = ws.torque_with_error - ws.torque_at_rest;
+    if (!(ws.has_step && ws.step_q == q && ws.step_error == ws.error)) {
+      step_model_->CalcTorque(q, ws.zero, ws.error, ws.torque_with_error, ws.model.get());
+      step_model_->CalcTorque(q, ws.zero, ws.zero, ws.torque_at_rest, ws.model.get());
+      ws.step = ws.torque_with_error - ws.torque_at_rest;
+      ws.step_q = q;
+      ws.step_error = ws.error;
+      ws.has_step = true;
+    }
     finite = q.allFinite() && ws.step.allFinite();
     step = ws.step.data();
   }

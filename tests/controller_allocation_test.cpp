@@ -8,6 +8,8 @@
 #include "blocks/framework/context.h"
 #include "blocks/framework/diagram.h"
 #include "blocks/framework/simulator.h"
+#include "diagrams/kuka/kuka_config.h"
+#include "diagrams/kuka/kuka_scenario.h"
 #include "diagrams/planar/planar_config.h"
 #include "diagrams/planar/planar_scenario.h"
 #include "tests/allocation_counter.h"
@@ -87,6 +89,39 @@ TEST(ControllerAllocationTest, SimulatorStepWithPlantIntegrationDoesNotAllocate)
   EXPECT_EQ(allocations, 0) << "heap allocations in " << kMeasuredTicks << " ticks of Simulator::Step";
   EXPECT_GT(simulator.integrator_statistics().steps, steps_before);  // the plant was integrated
   EXPECT_EQ(simulator.context().tick(), kWarmUpTicks + kMeasuredTicks);
+}
+
+TEST(ControllerAllocationTest, KukaTickWithGpOnSevenJointsAndPayloadAttachDoesNotAllocate) {
+  // The KUKA study's GP+CONST diagram on the fitted model with the inertia-weighted offset step, friction, all
+  // noise, and a payload attached in the middle of the measured ticks: the whole Simulator::Step (controller,
+  // 7-joint GP with 21-D inputs, Simbody arm integrated by SUNDIALS).
+  KukaConfig config;
+  config.variant = ControllerVariant::kGpConst;
+  config.model_urdf = "kuka_lwr4_fitted";
+  config.payload_mass_kg = 1.0;
+  config.payload_attach_time_sec = 0.001 * (kWarmUpTicks + kMeasuredTicks / 2);
+  const KukaScenario scenario(config);
+  const auto* gp = dynamic_cast<const GaussianProcessErrorModel*>(&scenario.diagram().GetBlock("gp"));
+  ASSERT_NE(gp, nullptr);
+  SimulatorOptions options;
+  options.integrator = config.integrator;
+  Simulator simulator(scenario.diagram(), options);
+  scenario.SetInitialConditions(simulator.context());
+  simulator.Initialize();
+  for (int k = 0; k < kWarmUpTicks; ++k) simulator.Step();
+  ASSERT_EQ(gp->WindowCount(simulator.context()), 50);
+  const std::int64_t updates_before = HyperparameterUpdates(*gp, simulator.context());
+
+  std::int64_t allocations = 0;
+  {
+    idlearn::testing::ScopedAllocationCounter counter;
+    for (int k = 0; k < kMeasuredTicks; ++k) simulator.Step();
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0) << "heap allocations in " << kMeasuredTicks << " ticks of the KUKA diagram";
+  // Every measured tick ran the GP's step on all 7 joints.
+  EXPECT_EQ(HyperparameterUpdates(*gp, simulator.context()) - updates_before, 7 * kMeasuredTicks);
+  EXPECT_TRUE(simulator.context().output(gp->output("psi")).allFinite());
 }
 
 }  // namespace

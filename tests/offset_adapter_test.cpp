@@ -285,3 +285,56 @@ TEST(OffsetAdapterTest, InertiaWeightedStepReadsThePositionAndRejectsANullModel)
 
 }  // namespace
 }  // namespace idlearn
+
+namespace idlearn {
+namespace {
+
+/// DiagonalInertiaModel that counts its CalcTorque calls.
+class CountingInertiaModel final : public InverseDynamicsModel {
+ public:
+  explicit CountingInertiaModel(const Eigen::VectorXd& inertia) : model_(inertia) {}
+  int num_joints() const override { return model_.num_joints(); }
+  void CalcTorque(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot,
+                  const Eigen::Ref<const Eigen::VectorXd>& qdd, Eigen::Ref<Eigen::VectorXd> tau,
+                  BlockWorkspace* workspace) const override {
+    ++calls;
+    model_.CalcTorque(q, qdot, qdd, tau, workspace);
+  }
+  mutable int calls = 0;
+
+ private:
+  DiagonalInertiaModel model_;
+};
+
+TEST(OffsetAdapterTest, InertiaWeightedStepIsEvaluatedOncePerTickAndMatchesTheClosedForm) {
+  // The output and the update of a tick need the same step M_hat e: two model calls per tick, not four.
+  const Eigen::Vector2d inertia(2.0, 0.5);
+  auto model = std::make_shared<CountingInertiaModel>(inertia);
+  constexpr int kTicks = 20;
+  const std::vector<Eigen::VectorXd> actual = ScriptedActual(kTicks + 1);
+  const std::vector<Eigen::VectorXd> desired(kTicks + 1, Eigen::Vector2d(1.0, -1.0));
+  DiagramBuilder builder;
+  auto& script = builder.Add<ScriptedAccelerations>("script", desired, actual);
+  auto& q = builder.Add<ConstantSource>("q", Eigen::Vector2d(0.3, -0.2));
+  auto& adapter = builder.Add<OffsetAdapter>("offset", model, 0.1, 1.0, kDt);
+  builder.Connect(script.output("qdd_desired"), adapter.input("qdd_desired"));
+  builder.Connect(script.output("qdd_actual"), adapter.input("qdd_actual"));
+  builder.Connect(q.output("value"), adapter.input("q"));
+  const Diagram diagram = builder.Build();
+  Simulator simulator(diagram);
+  simulator.Initialize();
+  const int calls_before = model->calls;
+  for (int k = 0; k < kTicks; ++k) simulator.Step();
+  // The outputs of ticks 1..kTicks (evaluated at the end of each step) and the updates of ticks 1..kTicks-1 learn
+  // (tick 0 has no previous desired acceleration): one step per tick, two calls each.
+  EXPECT_EQ(model->calls - calls_before, 2 * kTicks);
+  // The state after the updates of ticks 1..kTicks-1: w = eta sum_k M (qdd_d[k-1] - qdd_a[k]).
+  Eigen::Vector2d expected = Eigen::Vector2d::Zero();
+  for (int k = 1; k < kTicks; ++k) {
+    expected += 0.1 * inertia.cwiseProduct(desired[k - 1] - actual[k]);
+  }
+  EXPECT_LT((adapter.Offset(simulator.context()) - expected).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+}  // namespace
+}  // namespace idlearn
