@@ -10,7 +10,6 @@
 usage: plot_kuka.py --tables out/kuka_tables --trajectory out/kuka_trajectory --out docs/figures
 """
 import argparse
-import csv
 import glob
 import json
 import os
@@ -20,6 +19,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from run_log import read_csv  # noqa: E402
 
 ROMAN = {1: "I", 2: "II", 3: "III", 4: "IV"}
 COLORS = {"CONST": "tab:blue", "GP+CONST": "tab:red"}
@@ -75,14 +75,6 @@ def tables_figure(tables_dir, out_dir):
     out = os.path.join(out_dir, "kuka_tables.png")
     fig.savefig(out, dpi=110)
     print("wrote", out)
-
-
-def read_csv(path):
-    with open(path, newline="") as stream:
-        rows = list(csv.DictReader(stream))
-    if not rows:
-        raise SystemExit(f"{path} has no rows")
-    return {key: [float(row[key]) for row in rows] for key in rows[0]}
 
 
 def trajectory_figure(trajectory_dir, out_dir):

@@ -7,7 +7,6 @@
 usage: plot_planar.py --table1 out/planar_table1 --fig1 out/planar_fig1 --out docs/figures
 """
 import argparse
-import csv
 import glob
 import json
 import os
@@ -17,12 +16,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read_csv(path):
-    with open(path, newline="") as stream:
-        rows = list(csv.DictReader(stream))
-    return {key: [float(row[key]) for row in rows] for key in rows[0]}
+from run_log import read_csv  # noqa: E402
 
 
 def figure1(fig1_dir, out_dir):
