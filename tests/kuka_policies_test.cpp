@@ -15,39 +15,13 @@
 #include "blocks/framework/simulator.h"
 #include "blocks/joint_limit_monitor.h"
 #include "blocks/lqr_policy_sequencer.h"
+#include "tests/discrete_double_integrator.h"
 #include "tests/error_message_assertions.h"
 
 namespace idlearn {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-/// Exact discretisation of q'' = qdd over one period (qdd held); outputs "q", "qdot" read state only.
-class DiscreteDoubleIntegrator final : public Block {
- public:
-  DiscreteDoubleIntegrator(const Eigen::VectorXd& q0, double period_sec) : period_sec_(period_sec) {
-    const int n = static_cast<int>(q0.size());
-    qdd_ = DeclareInputPort("qdd", n);
-    q_ = DeclareDiscreteState("q", q0);
-    qdot_ = DeclareDiscreteState("qdot", Eigen::VectorXd::Zero(n));
-    DeclareOutputPort(
-        "q", n, [this](const BlockContext& c, VectorView out) { out = c.discrete_state(q_); }, DependsOn::Nothing());
-    DeclareOutputPort(
-        "qdot", n, [this](const BlockContext& c, VectorView out) { out = c.discrete_state(qdot_); },
-        DependsOn::Nothing());
-    DeclarePeriodicUpdate(period_sec, [this](const BlockContext& c, DiscreteValues& next) {
-      const auto a = c.input(qdd_);
-      const auto v = c.discrete_state(qdot_);
-      next.get(q_) = c.discrete_state(q_) + period_sec_ * v + 0.5 * period_sec_ * period_sec_ * a;
-      next.get(qdot_) = v + period_sec_ * a;
-    });
-  }
-
- private:
-  double period_sec_;
-  InputPort qdd_;
-  DiscreteStateIndex q_, qdot_;
-};
 
 TEST(KukaPoliciesTest, LimitsAreTheLwr4Datasheet) {
   const Eigen::VectorXd upper = KukaJointUpperLimitsRad();
@@ -123,7 +97,7 @@ TEST(KukaPoliciesTest, SuggestedSettingsDriveADoubleIntegratorThroughEachPolicyW
   const Eigen::VectorXd velocity_limit = KukaJointVelocityLimitsRadPerSec();
   for (int policy = 1; policy <= 4; ++policy) {
     DiagramBuilder builder;
-    auto& plant = builder.Add<DiscreteDoubleIntegrator>("plant", KukaHomePosture(), settings.period_sec);
+    auto& plant = builder.Add<testing::DiscreteDoubleIntegrator>("plant", KukaHomePosture(), settings.period_sec);
     auto& sequencer = builder.Add<LqrPolicySequencer>("policy", KukaPolicySequencerParams(policy, settings));
     auto& limits = builder.Add<JointLimitMonitor>("limits", -upper, upper, settings.period_sec);
     builder.Connect(plant.output("q"), sequencer.input("q"));

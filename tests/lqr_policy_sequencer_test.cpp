@@ -18,6 +18,7 @@
 #include "blocks/framework/diagram_builder.h"
 #include "blocks/framework/simulator.h"
 #include "tests/allocation_counter.h"
+#include "tests/discrete_double_integrator.h"
 #include "tests/error_message_assertions.h"
 
 namespace idlearn {
@@ -47,33 +48,6 @@ class ScriptedJointState final : public Block {
 
  private:
   std::vector<Eigen::VectorXd> q_, qdot_;
-};
-
-/// Exact discretisation of q'' = qdd over one period (qdd held): the plant of the closed-loop tests.
-class DiscreteDoubleIntegrator final : public Block {
- public:
-  DiscreteDoubleIntegrator(const Eigen::VectorXd& q0, double period_sec) : period_sec_(period_sec) {
-    const int n = static_cast<int>(q0.size());
-    qdd_ = DeclareInputPort("qdd", n);
-    q_ = DeclareDiscreteState("q", q0);
-    qdot_ = DeclareDiscreteState("qdot", Eigen::VectorXd::Zero(n));
-    DeclareOutputPort(
-        "q", n, [this](const BlockContext& c, VectorView out) { out = c.discrete_state(q_); }, DependsOn::Nothing());
-    DeclareOutputPort(
-        "qdot", n, [this](const BlockContext& c, VectorView out) { out = c.discrete_state(qdot_); },
-        DependsOn::Nothing());
-    DeclarePeriodicUpdate(period_sec, [this](const BlockContext& c, DiscreteValues& next) {
-      const auto a = c.input(qdd_);
-      const auto v = c.discrete_state(qdot_);
-      next.get(q_) = c.discrete_state(q_) + period_sec_ * v + 0.5 * period_sec_ * period_sec_ * a;
-      next.get(qdot_) = v + period_sec_ * a;
-    });
-  }
-
- private:
-  double period_sec_;
-  InputPort qdd_;
-  DiscreteStateIndex q_, qdot_;
 };
 
 LqrPolicySequencer::Params TwoJointParams(std::vector<Eigen::VectorXd> goals) {
@@ -254,7 +228,7 @@ TEST(LqrPolicySequencerTest, ClosedLoopDoubleIntegratorConvergesThroughTheSequen
   params.timeout_sec = 20.0;
   params.after_last_goal = LqrPolicySequencer::AfterLastGoal::kCycle;
   DiagramBuilder builder;
-  auto& plant = builder.Add<DiscreteDoubleIntegrator>("plant", Eigen::Vector2d::Zero(), kDt);
+  auto& plant = builder.Add<testing::DiscreteDoubleIntegrator>("plant", Eigen::Vector2d::Zero(), kDt);
   auto& sequencer = builder.Add<LqrPolicySequencer>("sequencer", params);
   builder.Connect(plant.output("q"), sequencer.input("q"));
   builder.Connect(plant.output("qdot"), sequencer.input("qdot"));

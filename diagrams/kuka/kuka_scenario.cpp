@@ -10,9 +10,7 @@
 
 #include "blocks/adder.h"
 #include "blocks/framework/diagram_builder.h"
-#include "blocks/framework/signal_logger.h"
-#include "blocks/framework/simulator.h"
-#include "blocks/framework/tick_timing.h"
+#include "blocks/framework/logged_simulation.h"
 #include "blocks/noise_injector.h"
 #include "blocks/rbd_feedforward.h"
 #include "diagrams/kuka/kuka_policies.h"
@@ -143,24 +141,21 @@ KukaRunResult KukaScenario::Run() const {
   const auto start = std::chrono::steady_clock::now();
   SimulatorOptions options;
   options.integrator = config_.integrator;
-  Simulator simulator(*diagram_, options);
-  SetInitialConditions(simulator.context());
-  const auto ticks = static_cast<std::int64_t>(std::llround(config_.duration_sec / config_.control_period_sec));
-
-  SignalLogger log(static_cast<int>(ticks) + 1);
-  log.AddSignal(plant_->output("q"), "q");
-  log.AddSignal(plant_->output("qdot"), "qdot");
-  log.AddSignal(goal_, "goal");
-  log.AddSignal(desired_acceleration_, "qdd_desired");
-  log.AddSignal(measured_acceleration_, "qdd_measured");
-  log.AddSignal(true_acceleration_, "qdd_true");
-  log.AddSignal(torque_, "tau");
-  if (offset_) log.AddSignal(offset_->output("w"), "w");
-  if (gp_) log.AddSignal(gp_->output("psi"), "psi");
-  simulator.AddMonitor([&log](const Context& context) { log.Record(context); });
-  simulator.Initialize();
-
-  const SampleSummary tick = StepAndTime(simulator, ticks);
+  LoggedSimulation simulation(
+      *diagram_, options, static_cast<std::int64_t>(std::llround(config_.duration_sec / config_.control_period_sec)));
+  SetInitialConditions(simulation.context());
+  simulation.Log(plant_->output("q"), "q");
+  simulation.Log(plant_->output("qdot"), "qdot");
+  simulation.Log(goal_, "goal");
+  simulation.Log(desired_acceleration_, "qdd_desired");
+  simulation.Log(measured_acceleration_, "qdd_measured");
+  simulation.Log(true_acceleration_, "qdd_true");
+  simulation.Log(torque_, "tau");
+  if (offset_) simulation.Log(offset_->output("w"), "w");
+  if (gp_) simulation.Log(gp_->output("psi"), "psi");
+  const SampleSummary tick = simulation.Run();
+  const SignalLogger& log = simulation.log();
+  const std::int64_t ticks = simulation.ticks();
 
   KukaRunResult result;
   result.config = config_;
@@ -175,7 +170,7 @@ KukaRunResult KukaScenario::Run() const {
   result.tracking_error_position =
       (log.Signal("q").topRows(ticks) - log.Signal("goal").topRows(ticks)).cwiseAbs().mean();
   result.max_abs_torque = log.Signal("tau").topRows(ticks).cwiseAbs().maxCoeff();
-  const Context& context = simulator.context();
+  const Context& context = simulation.simulator().context();
   if (offset_) {
     result.mean_abs_offset = log.Signal("w").topRows(ticks).cwiseAbs().mean();
     result.mean_abs_offset_per_joint = log.Signal("w").topRows(ticks).cwiseAbs().colwise().mean().transpose();

@@ -7,9 +7,7 @@
 
 #include "blocks/adder.h"
 #include "blocks/framework/diagram_builder.h"
-#include "blocks/framework/signal_logger.h"
-#include "blocks/framework/simulator.h"
-#include "blocks/framework/tick_timing.h"
+#include "blocks/framework/logged_simulation.h"
 #include "blocks/models/diagonal_inertia_model.h"
 #include "blocks/rbd_feedforward.h"
 #include "blocks/tracking_policy.h"
@@ -86,24 +84,22 @@ PlanarRunResult PlanarScenario::Run() const {
   const auto start = std::chrono::steady_clock::now();
   SimulatorOptions options;
   options.integrator = config_.integrator;
-  Simulator simulator(*diagram_, options);
-  SetInitialConditions(simulator.context());
-  const auto ticks = static_cast<std::int64_t>(std::llround(config_.duration_sec / config_.control_period_sec));
-
+  LoggedSimulation simulation(
+      *diagram_, options, static_cast<std::int64_t>(std::llround(config_.duration_sec / config_.control_period_sec)));
+  SetInitialConditions(simulation.context());
   // Rows 0..ticks: every control tick, and the state the last command led to.
-  SignalLogger log(static_cast<int>(ticks) + 1);
-  log.AddSignal(trajectory_->output("q_ref"), "q_ref");
-  log.AddSignal(plant_->output("q"), "q");
-  log.AddSignal(plant_->output("qdot"), "qdot");
-  log.AddSignal(desired_acceleration_, "qdd_desired");
-  log.AddSignal(actual_acceleration_, "qdd_actual");
-  log.AddSignal(torque_, "tau");
-  if (offset_) log.AddSignal(offset_->output("w"), "w");
-  if (gp_) log.AddSignal(gp_->output("psi"), "psi");
-  simulator.AddMonitor([&log](const Context& context) { log.Record(context); });
-  simulator.Initialize();
-
-  const SampleSummary tick = StepAndTime(simulator, ticks);
+  simulation.Log(trajectory_->output("q_ref"), "q_ref");
+  simulation.Log(plant_->output("q"), "q");
+  simulation.Log(plant_->output("qdot"), "qdot");
+  simulation.Log(desired_acceleration_, "qdd_desired");
+  simulation.Log(actual_acceleration_, "qdd_actual");
+  simulation.Log(torque_, "tau");
+  if (offset_) simulation.Log(offset_->output("w"), "w");
+  if (gp_) simulation.Log(gp_->output("psi"), "psi");
+  const SampleSummary tick = simulation.Run();
+  const SignalLogger& log = simulation.log();
+  const std::int64_t ticks = simulation.ticks();
+  const Simulator& simulator = simulation.simulator();
 
   PlanarRunResult result;
   result.config = config_;
