@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -167,6 +168,22 @@ TEST_F(CliTest, TinyRunWritesASummaryWithEveryRun) {
 
 namespace idlearn {
 namespace {
+
+TEST_F(CliTest, KukaTrajectoryWritesTheRunsPerTickLogAndPerJointMetrics) {
+  const fs::path out = scratch_ / "kuka_trajectory";
+  const Invocation r =
+      Invoke({"run", "kuka_trajectory", "--set", "duration_sec=0.05", "--quiet", "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string log_name = "run0000_policy1_GP_CONST_lr0.01_seed1.csv";
+  EXPECT_EQ(Entries(out), (std::set<std::string>{log_name, "summary.json", "table.md"}));
+  const std::string log = ReadFile(out / log_name);
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1 + 51);  // header, ticks 0..50
+  EXPECT_EQ(log.rfind("time_sec,q[0],", 0), 0u) << log.substr(0, 80);
+  const nlohmann::json run = nlohmann::json::parse(ReadFile(out / "summary.json")).at("runs").at(0);
+  EXPECT_EQ(run.at("tracking_error_acceleration_per_joint").size(), 7u);
+  EXPECT_EQ(run.at("mean_abs_gp_feedforward_per_joint").size(), 7u);
+  EXPECT_EQ(nlohmann::json::parse(ReadFile(out / "summary.json")).at("config").at("model.urdf"), "kuka_lwr4_fitted");
+}
 
 TEST_F(CliTest, KukaRunWritesTablesAndEverySweptKey) {
   const fs::path out = scratch_ / "kuka";
