@@ -80,6 +80,7 @@ std::unique_ptr<SimbodyModel> BuildChainSimbodyModel(const RigidBodyChain& chain
     SimTK::MobilizedBody::Weld(parent, SimTK::Transform(), payload, SimTK::Transform());
   }
   SimTK::Force::Gravity(model->forces, model->matter, ToSimTK(chain.gravity_m_per_s2));
+  model->uniform_gravity_m_per_s2 = chain.gravity_m_per_s2;  // the only force element: tree dynamics apply
   return model;
 }
 

@@ -38,7 +38,9 @@ class SimbodyPlantWorkspace final : public BlockWorkspace {
         generalized_force(num_mobilities),
         friction_force(Eigen::VectorXd::Zero(num_mobilities)),
         udot(num_mobilities),
-        cholesky(num_mobilities) {}
+        cholesky(num_mobilities) {
+    if (model->tree_dynamics) tree.emplace(*model, num_mobilities);
+  }
 
   /// This Context's own Simbody system (null for the plant's scratch evaluations, which use the plant's).
   std::unique_ptr<const SimbodyModel> owned_model;
@@ -53,21 +55,47 @@ class SimbodyPlantWorkspace final : public BlockWorkspace {
   Eigen::VectorXd friction_force;
   Eigen::VectorXd udot;
   Eigen::LLT<Eigen::MatrixXd> cholesky;
+  /// Scratch of the tree dynamics if the model supports them (SimbodyModel::tree_dynamics), else empty.
+  std::optional<TreeDynamicsWorkspace> tree;
   /// The same for the plant's later model (LaterSimbodyModel), or null.
   std::unique_ptr<SimbodyPlantWorkspace> later;
 };
 
-/// Forward dynamics of the tree for the q and u already in `ws.state` and the generalized forces in
+void SetQU(SimTK::State& state, const double* q, const double* u, int n) {
+  SimTK::Vector& state_q = state.updQ();
+  for (int i = 0; i < n; ++i) state_q[i] = q[i];
+  SimTK::Vector& state_u = state.updU();
+  for (int i = 0; i < n; ++i) state_u[i] = u[i];
+}
+
+/// Solves M udot = rhs for the mass matrix and right-hand side in `ws`; false if M is not positive definite.
+bool SolveForAcceleration(SimbodyPlantWorkspace& ws) {
+  ws.cholesky.compute(ws.mass_matrix);
+  if (ws.cholesky.info() != Eigen::Success) return false;
+  ws.udot = ws.generalized_force;
+  ws.cholesky.solveInPlace(ws.udot);
+  return true;
+}
+
+/// Forward dynamics of the tree at positions `q` and speeds `u` (n each) for the generalized forces in
 /// `ws.generalized_force`: M(q) udot = tau_in + f_elements + sum_b J_b^T (F_b - C_b), where F_b are the
 /// body forces of the system's force elements (gravity, ...), C_b = Phi_b a_coriolis + gyroscopic the
 /// velocity-dependent inertial forces, and M = sum_b J_b^T Phi_b J_b with Phi_b the spatial inertia of
-/// body b about its origin, in Ground. Writes ws.udot; returns false if M is not positive definite.
-/// Allocation-free.
-bool ForwardDynamics(const SimbodyModel& model, SimbodyPlantWorkspace& ws) {
+/// body b about its origin, in Ground. A model with tree dynamics (a uniform gravity as its only force element,
+/// pins, sliders and welds) computes all of it from q and u with CalcTreeForwardDynamics, without realizing a
+/// Simbody State (the realizations are most of the cost of a Simbody evaluation); any other sets q and u into
+/// `ws.state`, realizes it to Stage::Dynamics and reads the kinematics, inertias and forces cached there.
+/// Writes ws.udot; returns false if M is not positive definite. Allocation-free.
+bool ForwardDynamics(const SimbodyModel& model, const double* q, const double* u, SimbodyPlantWorkspace& ws) {
+  if (ws.tree) {
+    CalcTreeForwardDynamics(model, q, u, *ws.tree, ws.mass_matrix, ws.generalized_force);
+    return SolveForAcceleration(ws);
+  }
+  const int n = static_cast<int>(ws.udot.size());
+  SetQU(ws.state, q, u, n);
   const SimTK::State& s = ws.state;
   model.system.realize(s, SimTK::Stage::Dynamics);
   const int num_bodies = static_cast<int>(model.parent.size());
-  const int n = static_cast<int>(ws.udot.size());
   const SimTK::Vector_<SimTK::SpatialVec>& body_forces = model.system.getRigidBodyForces(s, SimTK::Stage::Dynamics);
   const SimTK::Vector& mobility_forces = model.system.getMobilityForces(s, SimTK::Stage::Dynamics);
   for (int i = 0; i < n; ++i) ws.generalized_force[i] += mobility_forces[i];
@@ -88,18 +116,7 @@ bool ForwardDynamics(const SimbodyModel& model, SimbodyPlantWorkspace& ws) {
     }
     ws.generalized_force.noalias() += J_b.transpose() * net_force;
   }
-  ws.cholesky.compute(ws.mass_matrix);
-  if (ws.cholesky.info() != Eigen::Success) return false;
-  ws.udot = ws.generalized_force;
-  ws.cholesky.solveInPlace(ws.udot);
-  return true;
-}
-
-void SetQU(SimTK::State& state, const double* q, const double* u, int n) {
-  SimTK::Vector& state_q = state.updQ();
-  for (int i = 0; i < n; ++i) state_q[i] = q[i];
-  SimTK::Vector& state_u = state.updU();
-  for (int i = 0; i < n; ++i) state_u[i] = u[i];
+  return SolveForAcceleration(ws);
 }
 
 std::string Plural(int n, const char* what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); }
@@ -287,13 +304,13 @@ Eigen::VectorXd SimbodyPlant::CalcAcceleration(const Eigen::Ref<const Eigen::Vec
   const int n = num_mobilities_;
   const SimbodyModel& model = ModelAt(time_sec);
   SimbodyPlantWorkspace workspace(nullptr, &model, n);
-  SetQU(workspace.state, q.data(), u.data(), n);
   workspace.generalized_force = tau;
   if (friction_) {
     friction_->Calc(u, workspace.friction_force);
     workspace.generalized_force -= workspace.friction_force;
   }
-  if (!ForwardDynamics(model, workspace)) return Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+  if (!ForwardDynamics(model, q.data(), u.data(), workspace))
+    return Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
   return workspace.udot;
 }
 
@@ -320,13 +337,15 @@ Eigen::VectorXd SimbodyPlant::CalcReferenceAcceleration(const Eigen::Ref<const E
 std::unique_ptr<BlockWorkspace> SimbodyPlant::MakeWorkspace() const {
   auto workspace = std::make_unique<SimbodyPlantWorkspace>(BuildPreparedModel(build_model_), nullptr, num_mobilities_);
   // Warm-up: the first realization fills the State's cache entries; do it here rather than in the loop.
+  const Eigen::VectorXd q = default_state_.head(num_mobilities_);
+  const Eigen::VectorXd u = default_state_.tail(num_mobilities_);
   workspace->generalized_force.setZero();
-  ForwardDynamics(*workspace->model, *workspace);
+  ForwardDynamics(*workspace->model, q.data(), u.data(), *workspace);
   if (later_model_) {
     workspace->later =
         std::make_unique<SimbodyPlantWorkspace>(BuildPreparedModel(build_later_model_), nullptr, num_mobilities_);
     workspace->later->generalized_force.setZero();
-    ForwardDynamics(*workspace->later->model, *workspace->later);
+    ForwardDynamics(*workspace->later->model, q.data(), u.data(), *workspace->later);
   }
   return workspace;
 }
@@ -338,7 +357,6 @@ void SimbodyPlant::CalcStateDerivatives(const BlockContext& context, VectorView 
   const int n = num_mobilities_;
   const ConstVectorView x = context.continuous_state();
   const ConstVectorView tau = context.input(tau_);
-  SetQU(workspace.state, x.data(), x.data() + n, n);
   if (friction_) {
     friction_->Calc(x.tail(n), workspace.friction_force);
     workspace.generalized_force = tau - workspace.friction_force;
@@ -346,7 +364,7 @@ void SimbodyPlant::CalcStateDerivatives(const BlockContext& context, VectorView 
     workspace.generalized_force = tau;
   }
   derivatives.head(n) = x.tail(n);
-  if (ForwardDynamics(*workspace.model, workspace)) {
+  if (ForwardDynamics(*workspace.model, x.data(), x.data() + n, workspace)) {
     derivatives.tail(n) = workspace.udot;
   } else {
     derivatives.tail(n).setConstant(std::numeric_limits<double>::quiet_NaN());  // the integrator reports it

@@ -93,13 +93,16 @@ class SimbodyPlant : public Block {
 
   /// One SimTK::System and State per Context (two with a later model), from the default state.
   std::unique_ptr<BlockWorkspace> MakeWorkspace() const override;
-  /// Writes (u, udot) for the state in `context` and the held input tau: sets q and u into the
-  /// workspace State in place, realizes it to Stage::Dynamics and solves M(q) udot = tau - f(u) +
+  /// Writes (u, udot) for the state in `context` and the held input tau: solves M(q) udot = tau - f(u) +
   /// (force elements) - (Coriolis, centrifugal, gyroscopic) with a preallocated Cholesky factorisation
-  /// (Simbody's realize(Acceleration) allocates on every call). Allocation-free. Writes NaN into udot
-  /// if M(q) is not positive definite (the integrator then reports the failure). Uses the later model
-  /// once the Context's time reaches its from_time_sec. Declared as this
-  /// block's time derivatives; the framework calls it through Block::CalcTimeDerivatives().
+  /// (Simbody's realize(Acceleration) allocates on every call). M and the right-hand side come, for a model
+  /// whose only force element is a uniform gravity and whose mobilizers are pins, sliders and welds (e.g.
+  /// ChainPlant's), from the model's constant tree data and (q, u) alone (no Simbody realization: about 3x
+  /// cheaper); otherwise q and u are set into the workspace State in place, which is realized to
+  /// Stage::Dynamics. Both are checked against realize(Acceleration) at construction. Allocation-free. Writes NaN into
+  /// udot if M(q) is not positive definite (the integrator then reports the failure). Uses the later model once the
+  /// Context's time reaches its from_time_sec. Declared as this block's time derivatives; the framework calls it
+  /// through Block::CalcTimeDerivatives().
   void CalcStateDerivatives(const BlockContext& context, VectorView derivatives) const;
 
  protected:

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <iostream>
 #include <memory>
+#include <random>
 #include <stdexcept>
 
 #include "blocks/constant_source.h"
@@ -19,6 +20,8 @@
 #include "blocks/framework/simulator.h"
 #include "plants/chain_inverse_dynamics_model.h"
 #include "plants/kuka_lwr4_model.h"
+#include "solvers/ode_integrator.h"
+#include "tests/allocation_counter.h"
 #include "tests/chain_kinematics_reference.h"
 #include "tests/error_message_assertions.h"
 
@@ -153,6 +156,141 @@ TEST(ChainPlantTest, PayloadChangesThePlantAtItsAttachTime) {
   EXPECT_LT(rig.plant->CalcAcceleration(BentPose(), zero, hold, 0.0).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT(rig.plant->CalcAcceleration(BentPose(), zero, hold_loaded, 1.0).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_GT(rig.plant->CalcAcceleration(BentPose(), zero, hold, 1.0).cwiseAbs().maxCoeff(), 0.1);
+}
+
+// The plant's derivatives (tree dynamics from q and u, no Simbody realization) against Simbody's own forward
+// dynamics (realize(Acceleration), the articulated-body method) at random states, with the KUKA friction, before
+// and after a payload is attached.
+TEST(ChainPlantTest, TreeDynamicsAgreeWithSimbodyForwardDynamicsAtRandomStates) {
+  const RigidBodyChain chain = KukaLwr4Chain();
+  ChainPlant::Params params;
+  params.friction = KukaLwr4JointFriction();
+  params.payload = ChainPlant::Payload{1.5, Eigen::Vector3d(0.02, -0.01, 0.08), 0.5};
+  const ChainPlant plant(chain, params);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  double max_error = 0.0;
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::VectorXd q(7), u(7), tau(7);
+    for (int i = 0; i < 7; ++i) {
+      q[i] = 2.5 * uniform(rng);
+      u[i] = (trial % 2 == 0 ? 0.03 : 2.0) * uniform(rng);  // inside and outside the stiction band
+      tau[i] = 20.0 * uniform(rng) / (1 + i);
+    }
+    for (const double time_sec : {0.0, 0.7}) {
+      const Eigen::VectorXd fast = plant.CalcAcceleration(q, u, tau, time_sec);
+      const Eigen::VectorXd reference = plant.CalcReferenceAcceleration(q, u, tau, time_sec);
+      const double error = (fast - reference).cwiseAbs().maxCoeff() / (1.0 + reference.cwiseAbs().maxCoeff());
+      max_error = std::max(max_error, error);
+    }
+  }
+  EXPECT_LT(max_error, 1e-11);
+  std::cout << "[ measured ] tree dynamics vs realize(Acceleration): max relative difference " << max_error << "\n";
+}
+
+TEST(ChainPlantTest, DerivativesWithFrictionAndPayloadDoNotAllocate) {
+  const RigidBodyChain chain = KukaLwr4Chain();
+  ChainPlant::Params params;
+  params.friction = KukaLwr4JointFriction();
+  params.payload = ChainPlant::Payload{1.0, Eigen::Vector3d(0.0, 0.0, 0.05), 0.5};
+  Eigen::VectorXd tau(7);
+  tau << 5, -3, 2, 1, -0.5, 0.3, 0.1;
+  Rig rig(chain, params, tau);
+  const std::unique_ptr<Context> context = rig.diagram->CreateContext();
+  rig.plant->SetState(*context, BentPose(), Eigen::VectorXd::Constant(7, 0.01));
+  rig.diagram->EvaluateOutputs(*context);
+  Eigen::VectorXd xdot(14);
+  const BlockContext plant_context = context->block_context(rig.plant->index());
+  {
+    testing::ScopedAllocationCounter counter;
+    for (const double time_sec : {0.0, 0.6}) {
+      context->SetTick(static_cast<std::int64_t>(time_sec * 1000.0), time_sec);
+      rig.plant->CalcTimeDerivatives(plant_context, VectorView(xdot.data(), 14));
+    }
+    EXPECT_EQ(counter.count(), 0);
+  }
+  EXPECT_TRUE(xdot.allFinite());
+}
+
+/// Torque of the trajectory test at time t: holds the bent pose against gravity plus a slow sinusoid per joint,
+/// so the joints start at rest (in the stiction band), move and reverse.
+Eigen::VectorXd TrajectoryTorque(const Eigen::VectorXd& hold, double t) {
+  Eigen::VectorXd tau = hold;
+  for (int i = 0; i < 7; ++i) tau[i] += (4.0 / (1 + i)) * std::sin(2.0 * M_PI * (1.0 + 0.3 * i) * t);
+  return tau;
+}
+
+/// Output "value": TrajectoryTorque at the tick's time (held over the tick).
+class TrajectoryTorqueSource final : public Block {
+ public:
+  explicit TrajectoryTorqueSource(const Eigen::VectorXd& hold) {
+    DeclareOutputPort(
+        "value", 7,
+        [hold](const BlockContext& context, VectorView out) { out = TrajectoryTorque(hold, context.time_sec()); },
+        DependsOn::Nothing());
+  }
+};
+
+// 1 s of the arm with friction at 1 kHz (tree dynamics) under the default integrator (Dormand-Prince, tolerances
+// 1e-8) and under tolerances 1e-7 (suggested for the KUKA study), against an independent reference: Simbody's
+// realize(Acceleration) with the same friction, integrated tick by tick with tolerances 1e-10.
+TEST(ChainPlantTest, OneSecondWithFrictionMatchesATightToleranceSimbodyReference) {
+  const RigidBodyChain chain = KukaLwr4Chain();
+  ChainPlant::Params params;
+  params.friction = KukaLwr4JointFriction();
+  const Eigen::VectorXd hold = ChainInverseDynamicsModel(chain).CalcGravityTorque(BentPose());
+  DiagramBuilder builder;
+  auto& source = builder.Add<TrajectoryTorqueSource>("tau", hold);
+  auto& plant = builder.Add<ChainPlant>("arm", chain, params);
+  builder.Connect(source.output("value"), plant.tau_input());
+  const Diagram diagram = builder.Build();
+  SimulatorOptions options;
+  options.tick_period_sec = 1e-3;
+  Simulator simulator(diagram, options);
+  options.integrator.relative_tolerance = 1e-7;
+  options.integrator.absolute_tolerance = 1e-7;
+  Simulator looser(diagram, options);
+  for (Simulator* s : {&simulator, &looser}) {
+    plant.SetState(s->context(), BentPose(), Eigen::VectorXd::Zero(7));
+    s->Initialize();
+  }
+
+  Eigen::VectorXd tau(7);
+  const OdeRightHandSide reference_rhs = [&](double, const double* x, double* xdot) {
+    const Eigen::Map<const Eigen::VectorXd> q(x, 7), u(x + 7, 7);
+    const Eigen::VectorXd udot = plant.CalcReferenceAcceleration(q, u, tau);
+    for (int i = 0; i < 7; ++i) {
+      xdot[i] = x[7 + i];
+      xdot[7 + i] = udot[i];
+    }
+    return true;
+  };
+  IntegratorSettings tight;
+  tight.relative_tolerance = 1e-10;
+  tight.absolute_tolerance = 1e-10;
+  const std::unique_ptr<OdeIntegrator> reference = MakeOdeIntegrator(14, reference_rhs, tight);
+  Eigen::VectorXd x(14);
+  x << BentPose(), Eigen::VectorXd::Zero(7);
+
+  double max_q_error = 0.0, max_q_error_looser = 0.0, max_speed = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    const double t = k * 1e-3;
+    tau = TrajectoryTorque(hold, t);
+    reference->Reset(t, x.data());
+    reference->IntegrateTo(t + 1e-3, x.data());
+    simulator.Step();
+    looser.Step();
+    const Eigen::VectorXd q = plant.GetPositions(simulator.context());
+    max_q_error = std::max(max_q_error, (q - x.head(7)).cwiseAbs().maxCoeff());
+    const Eigen::VectorXd q_looser = plant.GetPositions(looser.context());
+    max_q_error_looser = std::max(max_q_error_looser, (q_looser - x.head(7)).cwiseAbs().maxCoeff());
+    max_speed = std::max(max_speed, x.tail(7).cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(max_speed, 0.3) << "the arm should move";
+  EXPECT_LT(max_q_error, 1e-8);
+  EXPECT_LT(max_q_error_looser, 1e-7);
+  std::cout << "[ measured ] 1 s with friction vs tight Simbody reference: max position difference " << max_q_error
+            << " rad (tolerances 1e-8), " << max_q_error_looser << " rad (1e-7)\n";
 }
 
 TEST(ChainPlantTest, RefusesInvalidParams) {
