@@ -24,6 +24,10 @@ struct KukaConfig {
     gp.hyperparameters.step_size = 1.0;
     gp.hyperparameters.lower.noise_std = 1e-2;
     gp.initial = GpHyperparameters{1.0, 3.0, 3.0};
+    // 1e-7: 5 Dormand-Prince steps per 1 ms tick instead of 8 on the friction-stiff arm, 7e-10 rad per tick and
+    // 1e-9 rad over a 1 s open-loop replay against a 1e-12 reference (tests/bench/kuka_plant_bench.cpp).
+    integrator.relative_tolerance = 1e-7;
+    integrator.absolute_tolerance = 1e-7;
   }
   double duration_sec = 20.0;         ///< simulated time
   double control_period_sec = 0.001;  ///< control tick (1 kHz, as the paper's KUKA loop)
