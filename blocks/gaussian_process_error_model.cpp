@@ -1,5 +1,6 @@
 #include "blocks/gaussian_process_error_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -12,9 +13,13 @@ namespace idlearn {
 namespace {
 
 /// Preallocated scratch: one GP fit per joint, the shared distance matrix and point buffers.
+/// `distances` is kept between ticks for the window in `distance_inputs` (its first distance_count
+/// columns), so that a slide recomputes one row and column only.
 struct GpWorkspace final : BlockWorkspace {
   GpWorkspace(int capacity, int num_joints, int input_dim)
       : distances(capacity, capacity),
+        distance_inputs(Eigen::MatrixXd::Zero(input_dim, capacity)),
+        new_distances(capacity),
         query_distances(capacity),
         query(input_dim),
         point(input_dim),
@@ -24,6 +29,9 @@ struct GpWorkspace final : BlockWorkspace {
   }
   std::vector<SquaredExponentialGp> gps;
   Eigen::MatrixXd distances;
+  Eigen::MatrixXd distance_inputs;
+  int distance_count = -1;  // -1: `distances` holds no window
+  Eigen::VectorXd new_distances;
   Eigen::VectorXd query_distances;
   Eigen::VectorXd query;
   Eigen::VectorXd point;
@@ -34,6 +42,33 @@ struct GpWorkspace final : BlockWorkspace {
 
 void Require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument("GaussianProcessErrorModel: " + message);
+}
+
+/// Brings ws.distances to the squared distances of `inputs` (the window after point `slot` was written).
+/// If the cached window differs from `inputs` in column `slot` only (the window slid or grew by one
+/// point), only row and column `slot` are computed: the same values as ComputeSquaredDistances, as
+/// |a - b|^2 is evaluated in the same order either way. Otherwise (first tick, a Context whose state was
+/// set from outside) the whole matrix is.
+void UpdateDistances(const Eigen::Ref<const Eigen::MatrixXd>& inputs, int slot, GpWorkspace& ws) {
+  const int count = static_cast<int>(inputs.cols());
+  const int cached = ws.distance_count;
+  bool incremental = cached >= 0 && (cached == count || (cached + 1 == count && slot == cached));
+  for (int c = 0; incremental && c < std::min(cached, count); ++c) {
+    if (c != slot && inputs.col(c) != ws.distance_inputs.col(c)) incremental = false;
+  }
+  auto distances = ws.distances.topLeftCorner(count, count);
+  if (incremental) {
+    auto column = ws.new_distances.head(count);
+    SquaredExponentialGp::ComputeSquaredDistancesToPoint(inputs, inputs.col(slot), column);
+    column(slot) = 0.0;
+    distances.col(slot) = column;
+    distances.row(slot) = column.transpose();
+    ws.distance_inputs.col(slot) = inputs.col(slot);
+  } else {
+    SquaredExponentialGp::ComputeSquaredDistances(inputs, distances);
+    ws.distance_inputs.leftCols(count) = inputs;
+  }
+  ws.distance_count = count;
 }
 
 }  // namespace
@@ -131,6 +166,7 @@ void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValu
   double& window_count = next.get(window_count_)[0];
   double& next_slot = next.get(window_next_slot_)[0];
   bool ingested = false;
+  int ingested_slot = -1;
   if (context.discrete_state(has_previous_)[0] != 0.0) {
     // Algorithm 1, line 6: the point of the previous tick, now that its acceleration is known.
     const auto q = context.discrete_state(previous_q_);
@@ -148,6 +184,7 @@ void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValu
       window_count = std::min<double>(window_count + 1.0, n);
       next_slot = (slot + 1) % n;
       ingested = true;
+      ingested_slot = slot;
     } else {
       next.get(rejected_samples_)[0] += 1.0;
     }
@@ -159,7 +196,7 @@ void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValu
     const Eigen::Map<const Eigen::MatrixXd> inputs(next.get(window_inputs_).data(), input_dim_, n);
     const Eigen::Map<const Eigen::MatrixXd> targets(next.get(window_targets_).data(), n, j);
     auto distances = ws.distances.topLeftCorner(count, count);
-    SquaredExponentialGp::ComputeSquaredDistances(inputs.leftCols(count), distances);
+    UpdateDistances(inputs.leftCols(count), ingested_slot, ws);
     VectorView theta = next.get(theta_);
     Eigen::Map<Eigen::MatrixXd> alpha(next.get(alpha_).data(), n, j);
     for (int k = 0; k < j; ++k) {

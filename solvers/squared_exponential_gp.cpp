@@ -1,9 +1,12 @@
 #include "solvers/squared_exponential_gp.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
+
+#include "solvers/kernel_exp.h"
 
 namespace idlearn {
 namespace {
@@ -12,20 +15,19 @@ constexpr double kLogTwoPi = 1.8378770664093454835606594728112;  // log(2 pi)
 constexpr double kInitialRelativeJitter = 1e-10;                 // times trace(K) / n
 constexpr double kJitterGrowth = 10.0;
 constexpr int kJitterAttempts = 7;  // 1e-10 ... 1e-4 times trace(K) / n
-/// Below this exponent exp() is < 1e-304 relative to sigma_f^2: counted as exactly 0, which keeps
-/// subnormal numbers (and their 10-100x slower arithmetic) out of K and its Cholesky factor.
-constexpr double kNegligibleExponent = -700.0;
 
-/// exp(exponent) for exponent <= 0, flushed to 0 where it is negligible.
-inline double KernelExp(double exponent) { return exponent < kNegligibleExponent ? 0.0 : std::exp(exponent); }
+bool SameHyperparameters(const GpHyperparameters& a, const GpHyperparameters& b) {
+  return a.noise_std == b.noise_std && a.signal_std == b.signal_std && a.length_scale == b.length_scale;
+}
 
 bool IsPositiveFinite(double value) { return std::isfinite(value) && value > 0.0; }
 
-/// In-place left-looking Cholesky factorisation of the lower triangle of `a` (upper part untouched).
+/// In-place left-looking Cholesky factorisation of the lower triangle of `a` (upper part untouched),
+/// from column `first` on: columns < first must already hold L (rows >= first of them included).
 /// Returns false if a pivot is not positive and finite.
-bool CholeskyInPlace(Eigen::Ref<Eigen::MatrixXd> a) {
+bool CholeskyInPlace(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Index first = 0) {
   const Eigen::Index n = a.rows();
-  for (Eigen::Index j = 0; j < n; ++j) {
+  for (Eigen::Index j = first; j < n; ++j) {
     const Eigen::Index below = n - j;
     if (j > 0) {
       a.col(j).tail(below).noalias() -= a.block(j, 0, below, j) * a.row(j).head(j).transpose();
@@ -52,11 +54,15 @@ SquaredExponentialGp::SquaredExponentialGp(int capacity) : capacity_(capacity) {
   for (FitSlot& slot : slots_) {
     slot.factor = Eigen::MatrixXd::Zero(capacity, capacity);
     slot.length_scale_derivative = Eigen::MatrixXd::Zero(capacity, capacity);
+    slot.kernel_exp = Eigen::MatrixXd::Zero(capacity, capacity);
+    slot.distances = Eigen::MatrixXd::Zero(capacity, capacity);
+    slot.exp_scale = std::numeric_limits<double>::quiet_NaN();
     slot.alpha = Eigen::VectorXd::Zero(capacity);
     slot.log_marginal_likelihood = -std::numeric_limits<double>::infinity();
   }
   inverse_factor_ = Eigen::MatrixXd::Zero(capacity, capacity);
   scratch_ = Eigen::VectorXd::Zero(capacity);
+  last_changed_row_ = Eigen::VectorXi::Zero(capacity);
 }
 
 void SquaredExponentialGp::ComputeSquaredDistances(const Eigen::Ref<const Eigen::MatrixXd>& inputs,
@@ -88,23 +94,72 @@ void SquaredExponentialGp::ComputeSquaredDistancesToPoint(const Eigen::Ref<const
   for (Eigen::Index i = 0; i < inputs.cols(); ++i) out(i) = (inputs.col(i) - query).squaredNorm();
 }
 
-void SquaredExponentialGp::FormKernel(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances, double jitter,
-                                      FitSlot& slot) {
+Eigen::Index SquaredExponentialGp::RefreshKernelExp(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances,
+                                                    Eigen::Index reusable_size, FitSlot& slot) {
   const Eigen::Index n = squared_distances.rows();
-  const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
-  const double inverse_length_squared = 1.0 / (slot.theta.length_scale * slot.theta.length_scale);
-  const double scale = -0.5 * inverse_length_squared;
-  const double diagonal = slot.theta.noise_std * slot.theta.noise_std + jitter;
+  const double scale = -0.5 / (slot.theta.length_scale * slot.theta.length_scale);
+  const Eigen::Index memo = slot.exp_scale == scale ? std::min<Eigen::Index>(slot.exp_size, n) : 0;
+  Eigen::Index first_row = n;  // first row of K that differs from the reusable factor's
   for (Eigen::Index j = 0; j < n; ++j) {
     const double* distances = squared_distances.col(j).data();
-    double* kernel = slot.factor.col(j).data();
-    double* derivative = slot.length_scale_derivative.col(j).data();
-    for (Eigen::Index i = j; i < n; ++i) {  // scalar std::exp beats Eigen's SSE2 packet exp here
-      const double value = signal_variance * KernelExp(scale * distances[i]);
-      kernel[i] = value;
-      derivative[i] = value * distances[i] * inverse_length_squared;
+    double* exps = slot.kernel_exp.col(j).data();
+    double* stored = slot.distances.col(j).data();
+    Eigen::Index last_changed = -1;
+    const Eigen::Index known = std::max(j, memo);  // rows j..known-1 may be reused
+    for (Eigen::Index i = j; i < known; ++i) {
+      if (distances[i] != stored[i]) {
+        stored[i] = distances[i];
+        exps[i] = KernelExp(scale * distances[i]);
+        last_changed = i;
+        first_row = std::min(first_row, i);
+      }
     }
+    if (known < n) {  // new entries: all at once
+      for (Eigen::Index i = known; i < n; ++i) {
+        stored[i] = distances[i];
+        exps[i] = scale * distances[i];
+      }
+      KernelExp(exps + known, exps + known, static_cast<int>(n - known));
+    }
+    // Rows beyond the reusable factor are new to it, as are the new entries.
+    const Eigen::Index new_from = std::max(j, std::min(known, reusable_size));
+    if (new_from < n) {
+      last_changed = n - 1;
+      first_row = std::min(first_row, new_from);
+    }
+    last_changed_row_(j) = static_cast<int>(last_changed);
+  }
+  slot.exp_size = static_cast<int>(n);
+  slot.exp_scale = scale;
+  // The factor's columns < s stay valid if K changed only in row s and in columns >= s, s = first_row.
+  for (Eigen::Index j = 0; j < first_row; ++j) {
+    if (last_changed_row_(j) > first_row) return 0;
+  }
+  return first_row;
+}
+
+void SquaredExponentialGp::FormKernel(Eigen::Index n, double jitter, Eigen::Index first, FitSlot& slot) {
+  const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
+  const double diagonal = slot.theta.noise_std * slot.theta.noise_std + jitter;
+  for (Eigen::Index j = first; j < n; ++j) {
+    const double* exps = slot.kernel_exp.col(j).data();
+    double* kernel = slot.factor.col(j).data();
+    for (Eigen::Index i = j; i < n; ++i) kernel[i] = signal_variance * exps[i];
     kernel[j] += diagonal;
+  }
+}
+
+void SquaredExponentialGp::FormLengthScaleDerivative(Eigen::Index n, Eigen::Index first, FitSlot& slot) {
+  const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
+  const double inverse_length_squared = 1.0 / (slot.theta.length_scale * slot.theta.length_scale);
+  const auto entry = [&](Eigen::Index i, Eigen::Index j) {
+    const double distance = slot.distances(i, j);
+    slot.length_scale_derivative(i, j) = signal_variance * slot.kernel_exp(i, j) * distance * inverse_length_squared;
+  };
+  if (first >= n) return;                                    // K unchanged
+  for (Eigen::Index j = 0; j < first; ++j) entry(first, j);  // row `first` left of the diagonal
+  for (Eigen::Index j = first; j < n; ++j) {
+    for (Eigen::Index i = j; i < n; ++i) entry(i, j);
   }
 }
 
@@ -128,19 +183,42 @@ bool SquaredExponentialGp::Fit(const Eigen::Ref<const Eigen::MatrixXd>& squared_
         std::to_string(theta.length_scale));
   }
 
-  // Write into the slot that does not hold the checkpoint.
+  // Write into the slot that does not hold the checkpoint. Its previous fit (if at the same
+  // hyperparameters and without jitter) keeps its Cholesky columns left of the first changed row.
   const int target_slot = (current_ == checkpoint_) ? 1 - current_ : current_;
   current_ = target_slot;
   FitSlot& slot = slots_[target_slot];
+  const Eigen::Index reusable_size =
+      (slot.size > 0 && slot.jitter == 0.0 && SameHyperparameters(slot.theta, theta)) ? slot.size : 0;
   slot.theta = theta;
   slot.size = 0;
   slot.log_marginal_likelihood = -std::numeric_limits<double>::infinity();
   if (!targets.allFinite()) return false;
 
   auto factor = slot.factor.topLeftCorner(n, n);
+  const Eigen::Index first = RefreshKernelExp(squared_distances, reusable_size, slot);
+  FormLengthScaleDerivative(n, first, slot);
   double jitter = 0.0;
-  FormKernel(squared_distances, jitter, slot);
-  bool factorised = CholeskyInPlace(factor);
+  bool factorised = false;
+  if (first > 0) {
+    // Row `first` of L by forward substitution with the unchanged leading factor, then the columns from
+    // `first` on (the columns left of it are those of the reused factor).
+    const double signal_variance = theta.signal_std * theta.signal_std;
+    if (first < n) {
+      auto row = scratch_.head(first);
+      for (Eigen::Index c = 0; c < first; ++c) row(c) = signal_variance * slot.kernel_exp(first, c);
+      factor.topLeftCorner(first, first).triangularView<Eigen::Lower>().solveInPlace(row);
+      factor.row(first).head(first) = row.transpose();
+      FormKernel(n, 0.0, first, slot);
+      factorised = CholeskyInPlace(factor, first);
+    } else {
+      factorised = true;  // K unchanged
+    }
+  }
+  if (!factorised) {
+    FormKernel(n, 0.0, 0, slot);
+    factorised = CholeskyInPlace(factor);
+  }
   if (!factorised) {
     // trace(K) / n of the un-jittered kernel sets the jitter scale.
     const double signal_variance = theta.signal_std * theta.signal_std;
@@ -149,7 +227,7 @@ bool SquaredExponentialGp::Fit(const Eigen::Ref<const Eigen::MatrixXd>& squared_
                                  theta.noise_std * theta.noise_std;
     jitter = kInitialRelativeJitter * mean_diagonal;
     for (int attempt = 0; attempt < kJitterAttempts; ++attempt) {
-      FormKernel(squared_distances, jitter, slot);
+      FormKernel(n, jitter, 0, slot);
       factorised = CholeskyInPlace(factor);
       if (factorised) break;
       jitter *= kJitterGrowth;

@@ -42,6 +42,12 @@ class SquaredExponentialGp {
   /// Fits the GP to n = targets.size() points: forms K = sigma_f^2 exp(-D / (2 lambda^2)) + sigma_y^2 I
   /// from the n x n squared distances D (only the lower triangle, diagonal included, is read),
   /// Cholesky-factorises it, and computes alpha = K^-1 y and log p(y | X, theta).
+  /// Incremental where the data allow, with the same result up to rounding: the fit overwrites one slot
+  /// (the current fit, or the other one while a checkpoint is saved), whose exponentials are reused for
+  /// the entries of D that are bitwise unchanged at the same lambda; if that slot held a fit at the same
+  /// theta (without jitter) and K changed only in one row/column s and below it (a sliding data window
+  /// replacing point s, or a point appended), the factor's columns left of s are kept and only row s and
+  /// the columns from s on are factorised (on average half the work; none if D is unchanged).
   /// If the factorisation fails (K numerically singular, e.g. duplicate inputs with tiny noise), it is
   /// retried with diagonal jitter 1e-10 * trace(K) / n, growing x10 per attempt up to 1e-4 * trace(K) / n;
   /// each fit that succeeds only thanks to jitter increments jitter_recoveries().
@@ -104,6 +110,10 @@ class SquaredExponentialGp {
   struct FitSlot {
     Eigen::MatrixXd factor;                   ///< Lower triangle: Cholesky factor L of K.
     Eigen::MatrixXd length_scale_derivative;  ///< Lower triangle: dK/dlog(lambda) = K_f .* D / lambda^2.
+    Eigen::MatrixXd kernel_exp;               ///< Lower triangle: exp(exp_scale * distances).
+    Eigen::MatrixXd distances;                ///< Lower triangle: the D that kernel_exp was computed from.
+    int exp_size = 0;                         ///< kernel_exp and distances hold exp_size points.
+    double exp_scale = 0.0;                   ///< -1 / (2 lambda^2) of kernel_exp (NaN: none yet).
     Eigen::VectorXd alpha;                    ///< K^-1 y.
     GpHyperparameters theta{1.0, 1.0, 1.0};
     int size = 0;
@@ -113,15 +123,23 @@ class SquaredExponentialGp {
   };
 
   const FitSlot& Current() const { return slots_[current_]; }
-  /// Fills the lower triangle of slot.factor with K + jitter I and of length_scale_derivative.
-  void FormKernel(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances, double jitter, FitSlot& slot);
+  /// Brings slot.kernel_exp up to date with `squared_distances` at slot.theta (exponentials only where D
+  /// changed or lambda did). Returns the first column s of a factorisation that can keep the columns < s
+  /// of the slot's factor for its first `reusable_size` points: n if K is unchanged, 0 for a full one.
+  Eigen::Index RefreshKernelExp(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances, Eigen::Index reusable_size,
+                                FitSlot& slot);
+  /// Writes K + jitter I (lower triangle, columns >= first) of the first n points into slot.factor.
+  void FormKernel(Eigen::Index n, double jitter, Eigen::Index first, FitSlot& slot);
+  /// Writes dK/dlog(lambda) into row `first` (left of the diagonal) and the columns >= first.
+  void FormLengthScaleDerivative(Eigen::Index n, Eigen::Index first, FitSlot& slot);
 
   int capacity_;
   std::array<FitSlot, 2> slots_;
   int current_ = 0;
   int checkpoint_ = -1;
-  Eigen::MatrixXd inverse_factor_;  ///< Scratch: L^-1 (lower triangle).
-  Eigen::VectorXd scratch_;         ///< Scratch: L^-1 k_*.
+  Eigen::MatrixXd inverse_factor_;    ///< Scratch: L^-1 (lower triangle).
+  Eigen::VectorXd scratch_;           ///< Scratch: L^-1 k_*, a row of L.
+  Eigen::VectorXi last_changed_row_;  ///< Scratch of RefreshKernelExp: per column, last row of K that changed.
   std::int64_t jitter_recoveries_ = 0;
 };
 

@@ -11,6 +11,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <random>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -23,6 +24,7 @@
 #include "blocks/framework/diagram_builder.h"
 #include "blocks/framework/simulator.h"
 #include "blocks/models/diagonal_inertia_model.h"
+#include "solvers/hyperparameter_update.h"
 #include "tests/error_message_assertions.h"
 
 namespace idlearn {
@@ -343,6 +345,313 @@ TEST(GaussianProcessErrorModelTest, TorqueLoopThroughPsiIsNoAlgebraicLoop) {
   for (int k = 0; k < 20; ++k) simulator.Step();
   EXPECT_EQ(gp.WindowCount(simulator.context()), 8);
   EXPECT_TRUE(simulator.context().output(torque.output("sum")).allFinite());
+}
+
+// ---- The optimised tick against a straightforward reference, 7 joints (D = 21) ----
+
+constexpr int kArmJoints = 7;
+
+/// Random smooth signals (random frequencies and phases) plus white noise, joints x ticks.
+struct ArmSignals {
+  Eigen::MatrixXd q, qdot, qdd_desired, qdd_actual, tau;
+};
+
+ArmSignals MakeArmSignals(int ticks, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> frequency(0.05, 0.3), phase(0.0, 6.28);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  const auto smooth = [&](double amplitude, double noise_std) {
+    Eigen::MatrixXd m(kArmJoints, ticks);
+    for (int j = 0; j < kArmJoints; ++j) {
+      const double w1 = frequency(rng), w2 = frequency(rng), p1 = phase(rng), p2 = phase(rng);
+      for (int k = 0; k < ticks; ++k) {
+        m(j, k) = amplitude * (std::sin(w1 * k + p1) + 0.5 * std::sin(w2 * k + p2)) + noise_std * noise(rng);
+      }
+    }
+    return m;
+  };
+  ArmSignals x;
+  x.q = smooth(0.5, 0.01);
+  x.qdot = smooth(0.4, 0.01);
+  x.qdd_desired = smooth(0.3, 0.0);
+  x.qdd_actual = smooth(0.3, 0.05);
+  x.tau = smooth(1.0, 0.05);
+  return x;
+}
+
+/// Outputs column `tick` of the signals.
+class ArmSource final : public Block {
+ public:
+  explicit ArmSource(ArmSignals signals) : signals_(std::move(signals)) {
+    Declare("q", &ArmSignals::q);
+    Declare("qdot", &ArmSignals::qdot);
+    Declare("qdd_desired", &ArmSignals::qdd_desired);
+    Declare("qdd_actual", &ArmSignals::qdd_actual);
+    Declare("tau", &ArmSignals::tau);
+  }
+
+ private:
+  void Declare(const std::string& name, Eigen::MatrixXd ArmSignals::*table) {
+    DeclareOutputPort(
+        name, kArmJoints,
+        [this, table](const BlockContext& c, VectorView out) { out = (signals_.*table).col(c.tick()); },
+        DependsOn::Nothing());
+  }
+  ArmSignals signals_;
+};
+
+/// GaussianProcessErrorModel's tick written plainly, as Algorithm 1 and Section III-B read: the window
+/// in a deque (oldest first), every kernel matrix rebuilt from the raw inputs, one Eigen LLT per fit,
+/// the gradient from K^-1 = LLT.solve(I); nothing reused between fits or ticks.
+class ReferenceGpErrorModel {
+ public:
+  ReferenceGpErrorModel(std::shared_ptr<const InverseDynamicsModel> model, const GaussianProcessErrorModel::Params& p)
+      : model_(std::move(model)), params_(p) {
+    const int j = model_->num_joints();
+    theta_.assign(j, p.initial);
+    alpha_.assign(j, Eigen::VectorXd());
+    psi_ = Eigen::VectorXd::Zero(j);
+  }
+
+  /// Output psi of this tick, then this tick's update (the block's output and Update).
+  Eigen::VectorXd Tick(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, const Eigen::VectorXd& qdd_desired,
+                       const Eigen::VectorXd& qdd_actual, const Eigen::VectorXd& tau) {
+    const int j = model_->num_joints();
+    Eigen::VectorXd query(3 * j);
+    query << q, qdot, qdd_desired;
+    const double kappa = params_.prediction_smoothing;
+    const int n = static_cast<int>(inputs_.size());
+    if (n < params_.min_points) {
+      psi_ *= 1.0 - kappa;
+    } else {
+      for (int k = 0; k < j; ++k) {
+        double mean = 0.0;
+        for (int i = 0; i < n; ++i) mean += Kernel(inputs_[i], query, theta_[k]) * alpha_[k](i);
+        psi_[k] = (1.0 - kappa) * psi_[k] + kappa * mean;
+      }
+    }
+    const Eigen::VectorXd output = psi_;
+    if (has_previous_) {
+      Eigen::VectorXd point(3 * j), torque(j);
+      point << previous_q_, previous_qdot_, qdd_actual;
+      model_->CalcTorque(previous_q_, previous_qdot_, qdd_actual, torque, nullptr);
+      inputs_.push_back(point);
+      targets_.push_back(previous_tau_ - torque);
+      if (static_cast<int>(inputs_.size()) > params_.window_size) {
+        inputs_.pop_front();
+        targets_.pop_front();
+      }
+      if (inputs_.size() >= 2) UpdateHyperparameters();
+    }
+    previous_q_ = q;
+    previous_qdot_ = qdot;
+    previous_tau_ = tau;
+    has_previous_ = true;
+    return output;
+  }
+  const GpHyperparameters& theta(int joint) const { return theta_[joint]; }
+  std::int64_t accepted() const { return accepted_; }
+  std::int64_t rejected() const { return rejected_; }
+
+ private:
+  struct Fit {
+    bool ok = false;
+    double log_likelihood = 0.0;
+    Eigen::VectorXd alpha;
+    Eigen::MatrixXd signal;  // K_f
+    Eigen::LLT<Eigen::MatrixXd> llt;
+  };
+
+  static double Kernel(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const GpHyperparameters& th) {
+    return th.signal_std * th.signal_std * std::exp(-(a - b).squaredNorm() / (2.0 * th.length_scale * th.length_scale));
+  }
+  Fit FitAt(const Eigen::VectorXd& y, const GpHyperparameters& th) const {
+    const int n = static_cast<int>(y.size());
+    Fit fit;
+    fit.signal.resize(n, n);
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) fit.signal(a, b) = Kernel(inputs_[a], inputs_[b], th);
+    Eigen::MatrixXd k = fit.signal;
+    k.diagonal().array() += th.noise_std * th.noise_std;
+    fit.llt.compute(k);
+    if (fit.llt.info() != Eigen::Success) return fit;
+    fit.alpha = fit.llt.solve(y);
+    const Eigen::MatrixXd l = fit.llt.matrixL();
+    fit.log_likelihood =
+        -0.5 * y.dot(fit.alpha) - l.diagonal().array().log().sum() - 0.5 * n * std::log(2.0 * 3.14159265358979323846);
+    fit.ok = std::isfinite(fit.log_likelihood);
+    return fit;
+  }
+  /// d log p / d(log sigma_y, log sigma_f, log lambda) = 1/2 tr((alpha alpha^T - K^-1) dK/dphi).
+  Eigen::Vector3d Gradient(const Fit& fit, const GpHyperparameters& th) const {
+    const int n = static_cast<int>(fit.alpha.size());
+    const Eigen::MatrixXd w = fit.alpha * fit.alpha.transpose() - fit.llt.solve(Eigen::MatrixXd::Identity(n, n));
+    Eigen::MatrixXd distances(n, n);
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) distances(a, b) = (inputs_[a] - inputs_[b]).squaredNorm();
+    const double l2 = th.length_scale * th.length_scale;
+    return {th.noise_std * th.noise_std * w.trace(), w.cwiseProduct(fit.signal).sum(),
+            0.5 * w.cwiseProduct(fit.signal.cwiseProduct(distances)).sum() / l2};
+  }
+  static double Clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
+  GpHyperparameters Clamp(const GpHyperparameters& th) const {
+    const auto& s = params_.hyperparameters;
+    return {Clamp(th.noise_std, s.lower.noise_std, s.upper.noise_std),
+            Clamp(th.signal_std, s.lower.signal_std, s.upper.signal_std),
+            Clamp(th.length_scale, s.lower.length_scale, s.upper.length_scale)};
+  }
+  void UpdateHyperparameters() {
+    const auto& s = params_.hyperparameters;
+    const int n = static_cast<int>(inputs_.size());
+    for (int k = 0; k < static_cast<int>(theta_.size()); ++k) {
+      Eigen::VectorXd y(n);
+      for (int i = 0; i < n; ++i) y(i) = targets_[i](k);
+      const GpHyperparameters start = Clamp(theta_[k]);
+      theta_[k] = start;
+      const Fit at_start = FitAt(y, start);
+      ASSERT_TRUE(at_start.ok) << "the reference has no jitter fallback";
+      alpha_[k] = at_start.alpha;
+      if (s.gradient_steps == 0) continue;
+      GpHyperparameters th = start;
+      Fit current = at_start;
+      for (int step = 0; step < s.gradient_steps; ++step) {
+        if (step > 0) {
+          current = FitAt(y, th);
+          ASSERT_TRUE(current.ok);
+        }
+        const double max_step = HyperparameterUpdateSettings::kMaxLogStep;
+        const Eigen::Vector3d log_step =
+            (s.step_size * (1.0 / n) * Gradient(current, th)).cwiseMax(-max_step).cwiseMin(max_step);
+        th = Clamp({th.noise_std * std::exp(log_step(0)), th.signal_std * std::exp(log_step(1)),
+                    th.length_scale * std::exp(log_step(2))});
+      }
+      const double e = s.smoothing;
+      const GpHyperparameters candidate =
+          Clamp({(1 - e) * start.noise_std + e * th.noise_std, (1 - e) * start.signal_std + e * th.signal_std,
+                 (1 - e) * start.length_scale + e * th.length_scale});
+      bool accepted = false;
+      if (candidate.noise_std != start.noise_std || candidate.signal_std != start.signal_std ||
+          candidate.length_scale != start.length_scale) {
+        const Fit at_candidate = FitAt(y, candidate);
+        accepted = at_candidate.ok && at_candidate.log_likelihood > at_start.log_likelihood;
+        if (accepted) {
+          theta_[k] = candidate;
+          alpha_[k] = at_candidate.alpha;
+        }
+      }
+      ++(accepted ? accepted_ : rejected_);
+    }
+  }
+
+  std::shared_ptr<const InverseDynamicsModel> model_;
+  GaussianProcessErrorModel::Params params_;
+  std::deque<Eigen::VectorXd> inputs_, targets_;
+  std::vector<GpHyperparameters> theta_;
+  std::vector<Eigen::VectorXd> alpha_;
+  Eigen::VectorXd psi_, previous_q_, previous_qdot_, previous_tau_;
+  bool has_previous_ = false;
+  std::int64_t accepted_ = 0, rejected_ = 0;
+};
+
+std::shared_ptr<const InverseDynamicsModel> ArmModel() {
+  Eigen::VectorXd inertia(kArmJoints);
+  inertia << 2.5, 1.5, 1.2, 0.8, 0.5, 0.3, 0.2;
+  return std::make_shared<DiagonalInertiaModel>(inertia);
+}
+
+GaussianProcessErrorModel::Params ArmParams(int window, int gradient_steps, double step_size) {
+  GaussianProcessErrorModel::Params params;
+  params.window_size = window;
+  params.min_points = window;
+  params.prediction_smoothing = 0.3;
+  params.hyperparameters.smoothing = 0.5;
+  params.hyperparameters.gradient_steps = gradient_steps;
+  params.hyperparameters.step_size = step_size;
+  params.hyperparameters.lower.noise_std = 1e-2;
+  params.initial = GpHyperparameters{0.3, 1.5, 1.0};
+  return params;
+}
+
+/// |actual - expected| <= 1e-9 max(|expected|, scale): relative, or relative to the signal's scale near 0.
+::testing::AssertionResult Agrees(double actual, double expected, double scale = 0.0) {
+  if (std::abs(actual - expected) <= 1e-9 * std::max(std::abs(expected), scale)) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << actual << " vs reference " << expected << " (relative difference "
+                                       << std::abs(actual - expected) / std::abs(expected) << ")";
+}
+
+/// Runs the block in a diagram and the reference side by side on the same random signals; every tick's
+/// psi and every joint's hyperparameters agree to 1e-9, and so do the accepted/rejected counts. At tick
+/// `restore_tick` (if >= 0) the block's state is set back to a copy taken at restore_tick / 2, and both
+/// continue from there (the block's workspace caches must notice).
+void ExpectBlockMatchesReference(const GaussianProcessErrorModel::Params& params, int ticks, unsigned seed,
+                                 bool expect_rejections = false, int restore_tick = -1) {
+  const ArmSignals x = MakeArmSignals(ticks, seed);
+  DiagramBuilder builder;
+  auto& source = builder.Add<ArmSource>("signals", x);
+  auto& gp = builder.Add<GaussianProcessErrorModel>("gp", ArmModel(), params, kDt);
+  for (const char* port : {"q", "qdot", "qdd_desired", "qdd_actual", "tau"}) {
+    builder.Connect(source.output(port), gp.input(port));
+  }
+  const Diagram diagram = builder.Build();
+  std::unique_ptr<Context> context = diagram.CreateContext();
+  ReferenceGpErrorModel reference(ArmModel(), params);
+  std::vector<Eigen::VectorXd> saved_state;
+  std::unique_ptr<ReferenceGpErrorModel> saved_reference;
+  for (int k = 0; k < ticks; ++k) {
+    if (restore_tick >= 0 && k == restore_tick / 2) {
+      for (int i = 0; i < gp.num_discrete_states(); ++i) {
+        saved_state.push_back(context->discrete_state(gp, DiscreteStateIndex{i}));
+      }
+      saved_reference = std::make_unique<ReferenceGpErrorModel>(reference);
+    }
+    if (k == restore_tick) {
+      for (int i = 0; i < gp.num_discrete_states(); ++i) {
+        context->SetDiscreteState(gp, DiscreteStateIndex{i}, saved_state[i]);
+      }
+      reference = *saved_reference;
+    }
+    const int c = restore_tick >= 0 && k >= restore_tick ? k - restore_tick + restore_tick / 2 : k;
+    context->SetTick(c, c * kDt);
+    diagram.EvaluateOutputs(*context);
+    const Eigen::VectorXd expected =
+        reference.Tick(x.q.col(c), x.qdot.col(c), x.qdd_desired.col(c), x.qdd_actual.col(c), x.tau.col(c));
+    const ConstVectorView psi = context->output(gp.output("psi"));
+    // psi relative to the torques' scale (1 N m): a psi crossing 0 has no relative accuracy of its own.
+    for (int j = 0; j < kArmJoints; ++j) {
+      ASSERT_TRUE(Agrees(psi[j], expected[j], 1.0)) << "tick " << k << " joint " << j;
+    }
+    diagram.ApplyDiscreteUpdates(*context);
+    for (int j = 0; j < kArmJoints; ++j) {
+      const GpHyperparameters a = gp.Hyperparameters(*context, j), b = reference.theta(j);
+      ASSERT_TRUE(Agrees(a.noise_std, b.noise_std)) << "tick " << k << " joint " << j;
+      ASSERT_TRUE(Agrees(a.signal_std, b.signal_std)) << "tick " << k << " joint " << j;
+      ASSERT_TRUE(Agrees(a.length_scale, b.length_scale)) << "tick " << k << " joint " << j;
+    }
+    ASSERT_EQ(gp.AcceptedUpdates(*context), reference.accepted()) << "tick " << k;
+    ASSERT_EQ(gp.RejectedUpdates(*context), reference.rejected()) << "tick " << k;
+  }
+  EXPECT_EQ(gp.JitterRecoveries(*context), 0);
+  EXPECT_GT(reference.accepted(), 0);
+  if (expect_rejections) {
+    EXPECT_GT(reference.rejected(), 0);
+  }
+}
+
+TEST(GaussianProcessErrorModelTest, SevenJointTickMatchesDenseReferenceAtN50) {
+  ExpectBlockMatchesReference(ArmParams(50, 1, 1.0), 200, 11);
+}
+
+TEST(GaussianProcessErrorModelTest, SevenJointTickMatchesDenseReferenceWithRejectionsAndTwoSteps) {
+  // Two gradient steps refit in between and overshoot often: rejected candidates, after which the fit at
+  // theta_s is restored and reused by the next tick. (A very long step, 15 and more, makes the
+  // hyperparameter map expansive, so that any rounding difference grows: not a test of rounding.)
+  ExpectBlockMatchesReference(ArmParams(20, 2, 1.0), 120, 13, /*expect_rejections=*/true);
+  ExpectBlockMatchesReference(ArmParams(20, 2, 1.0), 120, 15, /*expect_rejections=*/true);
+  ExpectBlockMatchesReference(ArmParams(50, 2, 1.0), 120, 16);
+}
+
+TEST(GaussianProcessErrorModelTest, StateSetFromOutsideIsFollowedNotTheCachedWindow) {
+  ExpectBlockMatchesReference(ArmParams(20, 1, 1.0), 120, 14, /*expect_rejections=*/false, /*restore_tick=*/80);
 }
 
 /// Passes if constructing the block with `params` throws std::invalid_argument mentioning `parts`.

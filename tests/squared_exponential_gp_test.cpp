@@ -6,9 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <limits>
+#include <memory>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
+#include "solvers/kernel_exp.h"
 #include "tests/allocation_counter.h"
 
 namespace idlearn {
@@ -99,6 +104,96 @@ TEST(SquaredExponentialGpTest, SquaredDistancesMatchDirectDifferences) {
   EXPECT_THROW(SquaredExponentialGp::ComputeSquaredDistances(x, wrong), std::invalid_argument);
   Eigen::VectorXd wrong_query(4);
   EXPECT_THROW(SquaredExponentialGp::ComputeSquaredDistancesToPoint(x, wrong_query, to_query), std::invalid_argument);
+}
+
+TEST(SquaredExponentialGpTest, KernelExpIsExpToRoundingAndFlushesBelowMinus700) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> wide(-720.0, 0.0), narrow(-4.0, 0.0);
+  std::vector<double> x(20001), y(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = (i % 2) ? wide(rng) : narrow(rng);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> special{-0.0,   0.0, -1e-300, -700.0, -700.0000001,
+                                    -745.0, 0.5, 3.0,     nan,    -std::numeric_limits<double>::infinity()};
+  x.insert(x.begin(), special.begin(), special.end());
+  y.resize(x.size());
+  KernelExp(x.data(), y.data(), static_cast<int>(x.size()));
+  double largest_relative_error = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double scalar = KernelExp(x[i]);
+    if (std::isnan(x[i])) {
+      EXPECT_TRUE(std::isnan(y[i]) && std::isnan(scalar));
+      continue;
+    }
+    EXPECT_EQ(std::memcmp(&scalar, &y[i], sizeof scalar), 0) << "array and scalar forms differ at " << x[i];
+    if (x[i] < kKernelExpFlushExponent) {
+      EXPECT_EQ(y[i], 0.0) << x[i];
+    } else {
+      const double expected = std::exp(x[i]);
+      largest_relative_error = std::max(largest_relative_error, std::abs(y[i] - expected) / expected);
+    }
+  }
+  EXPECT_LE(largest_relative_error, 4.5e-16);  // 2 ulp
+  EXPECT_EQ(KernelExp(0.0), 1.0);
+}
+
+TEST(SquaredExponentialGpTest, DistancesToOneWindowPointEqualItsColumnBitwise) {
+  // What lets the GP block update one row and column of the distance matrix when the window slides.
+  std::mt19937 rng(22);
+  const Eigen::MatrixXd x = RandomInputs(21, 30, rng);
+  Eigen::MatrixXd d(30, 30);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  Eigen::VectorXd column(30);
+  for (int s : {0, 7, 29}) {
+    SquaredExponentialGp::ComputeSquaredDistancesToPoint(x, x.col(s), column);
+    for (int i = 0; i < 30; ++i) EXPECT_EQ(column(i), d(i, s)) << "row " << i << " column " << s;
+  }
+}
+
+double RelativeError(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::MatrixXd>& b) {
+  return (a - b).norm() / b.norm();
+}
+
+TEST(SquaredExponentialGpTest, IncrementalFitsOfASlidingWindowMatchFreshFits) {
+  // One GP refits a ring-buffer window as it fills and slides (one point replaced per fit), at
+  // hyperparameters that change now and then, with a checkpoint held for some fits, and one refit of
+  // unchanged data; each fit must equal a fit by a new object (no reuse) to rounding.
+  constexpr int kCapacity = 25, kDimension = 9;
+  std::mt19937 rng(23);
+  const Eigen::MatrixXd stream = RandomInputs(kDimension, 120, rng, 0.8);
+  const Eigen::VectorXd stream_targets = SmoothTargets(stream, rng, 0.05);
+  Eigen::MatrixXd window(kDimension, kCapacity);
+  Eigen::VectorXd targets(kCapacity);
+  SquaredExponentialGp gp(kCapacity);
+  GpHyperparameters theta{0.1, 1.2, 1.5};
+  int count = 0;
+  for (int t = 0; t < 100; ++t) {
+    const int slot = t % kCapacity;
+    window.col(slot) = stream.col(t);
+    targets(slot) = stream_targets(t);
+    count = std::min(count + 1, kCapacity);
+    if (count < 2) continue;
+    if (t % 9 == 0) theta.length_scale *= 1.1;  // a full refit
+    if (t % 13 == 0) gp.SaveCheckpoint();       // the fit goes to the other slot
+    if (t % 13 == 3) gp.DiscardCheckpoint();
+    Eigen::MatrixXd d(count, count);
+    SquaredExponentialGp::ComputeSquaredDistances(window.leftCols(count), d);
+    const int repeats = t % 17 == 0 ? 2 : 1;  // the second fit sees unchanged data
+    for (int r = 0; r < repeats; ++r) ASSERT_TRUE(gp.Fit(d, targets.head(count), theta)) << "t = " << t;
+    SquaredExponentialGp fresh(kCapacity);
+    ASSERT_TRUE(fresh.Fit(d, targets.head(count), theta));
+    EXPECT_LT(RelativeError(gp.alpha(), fresh.alpha()), 1e-11) << "t = " << t;
+    EXPECT_NEAR(gp.log_marginal_likelihood(), fresh.log_marginal_likelihood(),
+                1e-12 * std::abs(fresh.log_marginal_likelihood()))
+        << "t = " << t;
+    const Eigen::MatrixXd l = gp.cholesky_factor().triangularView<Eigen::Lower>();
+    const Eigen::MatrixXd l_fresh = fresh.cholesky_factor().triangularView<Eigen::Lower>();
+    EXPECT_LT(RelativeError(l, l_fresh), 1e-12) << "t = " << t;
+    EXPECT_LT(RelativeError(gp.LogLikelihoodGradient(), fresh.LogLikelihoodGradient()), 1e-10) << "t = " << t;
+    Eigen::VectorXd to_query(count);
+    SquaredExponentialGp::ComputeSquaredDistancesToPoint(window.leftCols(count), stream.col(t + 1), to_query);
+    EXPECT_NEAR(gp.Predict(to_query), fresh.Predict(to_query), 1e-11) << "t = " << t;
+  }
+  EXPECT_EQ(gp.jitter_recoveries(), 0);
 }
 
 TEST(SquaredExponentialGpTest, LogMarginalLikelihoodMatchesDenseComputation) {

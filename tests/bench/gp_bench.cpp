@@ -3,16 +3,34 @@
 // D = 6 (q, qdot, qddot of a 2-joint arm) or D = 21 (7 joints).
 // Each benchmark repeats 5 times and reports mean / median / stddev / max; the window slides along a
 // recorded trajectory so that accepted and rejected updates both occur.
+//
+// Block level (BM_GpBlockTick7): one 1 kHz tick of the 7-joint GaussianProcessErrorModel (prediction,
+// window slide, per-joint hyperparameter step) in a diagram, N in {25, 50, 100, 200}, D = 21, beside
+// BM_GpReferenceTick7, a straightforward implementation of the same algorithm (dense rebuild from the raw
+// inputs, one Eigen LLT per fit, K^-1 by solving against the identity, nothing reused between ticks).
+// Both report the per-tick median and p99 [us] of their own timings (counters median_us, p99_us).
 
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <deque>
+#include <memory>
 #include <random>
 #include <vector>
 
+#include "blocks/framework/block.h"
+#include "blocks/framework/context.h"
+#include "blocks/framework/diagram.h"
+#include "blocks/framework/diagram_builder.h"
+#include "blocks/gaussian_process_error_model.h"
+#include "plants/chain_inverse_dynamics_model.h"
+#include "plants/kuka_lwr4_model.h"
 #include "solvers/hyperparameter_update.h"
+#include "solvers/percentiles.h"
 #include "solvers/squared_exponential_gp.h"
 
 namespace idlearn {
@@ -142,6 +160,340 @@ void BM_GpSquaredDistances(benchmark::State& state) {
   }
 }
 
+// ---- Block level: the 7-joint GaussianProcessErrorModel and a straightforward reference ----
+
+constexpr int kJointsKuka = 7;
+constexpr double kKukaTick = 0.001;
+constexpr int kKukaSamples = 4000;  // 4 s of signals, cycled
+
+/// The signals the KUKA study feeds the GP block: sinusoidal joint motion at 1 kHz, a noisy measured
+/// acceleration, and the applied torque = model torque + friction/gravity-like error + noise.
+struct KukaSignals {
+  Eigen::MatrixXd q, qdot, qdd_desired, qdd_actual, tau;  // joints x samples
+};
+
+KukaSignals MakeKukaSignals(const InverseDynamicsModel& model) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  const int j = kJointsKuka, s = kKukaSamples;
+  KukaSignals x{Eigen::MatrixXd(j, s), Eigen::MatrixXd(j, s), Eigen::MatrixXd(j, s), Eigen::MatrixXd(j, s),
+                Eigen::MatrixXd(j, s)};
+  for (int k = 0; k < s; ++k) {
+    const double t = k * kKukaTick;
+    for (int i = 0; i < j; ++i) {
+      const double w = 1.0 + 0.3 * i, phase = 0.4 * i, amplitude = 0.5;
+      x.q(i, k) = amplitude * std::sin(w * t + phase);
+      x.qdot(i, k) = amplitude * w * std::cos(w * t + phase);
+      x.qdd_desired(i, k) = -amplitude * w * w * std::sin(w * t + phase);
+      x.qdd_actual(i, k) = x.qdd_desired(i, k) * 1.05 + 0.1 * noise(rng);
+    }
+  }
+  std::unique_ptr<BlockWorkspace> workspace = model.MakeWorkspace();
+  Eigen::VectorXd torque(j);
+  for (int k = 0; k < s; ++k) {
+    // tau[k] is what the point of tick k pairs with the acceleration measured at tick k + 1.
+    model.CalcTorque(x.q.col(k), x.qdot.col(k), x.qdd_actual.col((k + 1) % s), torque, workspace.get());
+    for (int i = 0; i < j; ++i) {
+      x.tau(i, k) = torque(i) + 2.0 * std::tanh(20.0 * x.qdot(i, k)) + 0.5 * std::sin(x.q(i, k)) + 0.05 * noise(rng);
+    }
+  }
+  return x;
+}
+
+/// Outputs column (tick mod samples) of the recorded signals.
+class SignalSource final : public Block {
+ public:
+  explicit SignalSource(const KukaSignals& signals) : signals_(signals) {
+    Declare("q", signals_.q);
+    Declare("qdot", signals_.qdot);
+    Declare("qdd_desired", signals_.qdd_desired);
+    Declare("qdd_actual", signals_.qdd_actual);
+    Declare("tau", signals_.tau);
+  }
+
+ private:
+  void Declare(const char* name, const Eigen::MatrixXd& table) {
+    const Eigen::MatrixXd* t = &table;
+    DeclareOutputPort(
+        name, kJointsKuka,
+        [t](const BlockContext& c, VectorView out) { out = t->col(static_cast<int>(c.tick() % kKukaSamples)); },
+        DependsOn::Nothing());
+  }
+  const KukaSignals& signals_;
+};
+
+GaussianProcessErrorModel::Params KukaGpParams(int n) {
+  GaussianProcessErrorModel::Params params;  // as KukaConfig's defaults, window N
+  params.window_size = n;
+  params.min_points = n;
+  params.prediction_smoothing = 0.1;
+  params.hyperparameters.smoothing = 0.5;
+  params.hyperparameters.step_size = 1.0;
+  params.hyperparameters.lower.noise_std = 1e-2;
+  params.initial = GpHyperparameters{1.0, 3.0, 3.0};
+  return params;
+}
+
+/// GaussianProcessErrorModel's tick written plainly: the window in a deque (oldest first), kernels
+/// rebuilt from the raw inputs at every fit, one Eigen LLT per fit, gradient from K^-1 = LLT.solve(I).
+class ReferenceGpErrorModel {
+ public:
+  ReferenceGpErrorModel(std::shared_ptr<const InverseDynamicsModel> model, const GaussianProcessErrorModel::Params& p)
+      : model_(std::move(model)), params_(p), workspace_(model_->MakeWorkspace()) {
+    const int j = model_->num_joints();
+    theta_.assign(j, p.initial);
+    alpha_.assign(j, Eigen::VectorXd());
+    psi_ = Eigen::VectorXd::Zero(j);
+  }
+
+  /// Output psi of this tick, then the update of this tick (as the block's output and Update).
+  Eigen::VectorXd Tick(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, const Eigen::VectorXd& qdd_desired,
+                       const Eigen::VectorXd& qdd_actual, const Eigen::VectorXd& tau) {
+    const int j = model_->num_joints();
+    Eigen::VectorXd query(3 * j);
+    query << q, qdot, qdd_desired;
+    const double kappa = params_.prediction_smoothing;
+    const int n = static_cast<int>(inputs_.size());
+    if (n < params_.min_points || !query.allFinite()) {
+      if (n < params_.min_points) psi_ *= 1.0 - kappa;
+    } else {
+      for (int k = 0; k < j; ++k) {
+        const GpHyperparameters& th = theta_[k];
+        double mean = 0.0;
+        for (int i = 0; i < n; ++i) mean += Kernel(inputs_[i], query, th) * alpha_[k](i);
+        psi_[k] = (1.0 - kappa) * psi_[k] + kappa * mean;
+      }
+    }
+    const Eigen::VectorXd output = psi_;
+    if (has_previous_) {
+      Eigen::VectorXd point(3 * j), torque(j);
+      point << previous_q_, previous_qdot_, qdd_actual;
+      model_->CalcTorque(previous_q_, previous_qdot_, qdd_actual, torque, workspace_.get());
+      const Eigen::VectorXd target = previous_tau_ - torque;
+      if (point.allFinite() && target.allFinite()) {
+        inputs_.push_back(point);
+        targets_.push_back(target);
+        if (static_cast<int>(inputs_.size()) > params_.window_size) {
+          inputs_.pop_front();
+          targets_.pop_front();
+        }
+        if (inputs_.size() >= 2) UpdateHyperparameters();
+      }
+    }
+    previous_q_ = q;
+    previous_qdot_ = qdot;
+    previous_tau_ = tau;
+    has_previous_ = true;
+    return output;
+  }
+  const GpHyperparameters& theta(int joint) const { return theta_[joint]; }
+  long accepted() const { return accepted_; }
+  long rejected() const { return rejected_; }
+  long failed_fits() const { return failed_fits_; }
+
+ private:
+  struct Fit {
+    bool ok = false;
+    double log_likelihood = 0.0;
+    Eigen::VectorXd alpha;
+    Eigen::MatrixXd signal;  // K_f
+    Eigen::LLT<Eigen::MatrixXd> llt;
+  };
+
+  static double Kernel(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const GpHyperparameters& th) {
+    return th.signal_std * th.signal_std * std::exp(-(a - b).squaredNorm() / (2.0 * th.length_scale * th.length_scale));
+  }
+  Fit FitAt(const Eigen::VectorXd& y, const GpHyperparameters& th) const {
+    const int n = static_cast<int>(y.size());
+    Fit fit;
+    fit.signal.resize(n, n);
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) fit.signal(a, b) = Kernel(inputs_[a], inputs_[b], th);
+    Eigen::MatrixXd k = fit.signal;
+    k.diagonal().array() += th.noise_std * th.noise_std;
+    fit.llt.compute(k);
+    if (fit.llt.info() != Eigen::Success) return fit;
+    fit.alpha = fit.llt.solve(y);
+    const Eigen::MatrixXd l = fit.llt.matrixL();
+    fit.log_likelihood = -0.5 * y.dot(fit.alpha) - l.diagonal().array().log().sum() - 0.5 * n * std::log(2.0 * M_PI);
+    fit.ok = std::isfinite(fit.log_likelihood);
+    return fit;
+  }
+  /// d log p / d (log sigma_y, log sigma_f, log lambda) = 1/2 tr((alpha alpha^T - K^-1) dK/dphi).
+  Eigen::Vector3d Gradient(const Fit& fit, const GpHyperparameters& th) const {
+    const int n = static_cast<int>(fit.alpha.size());
+    const Eigen::MatrixXd w = fit.alpha * fit.alpha.transpose() - fit.llt.solve(Eigen::MatrixXd::Identity(n, n));
+    Eigen::MatrixXd distances(n, n);
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) distances(a, b) = (inputs_[a] - inputs_[b]).squaredNorm();
+    const double l2 = th.length_scale * th.length_scale;
+    return {th.noise_std * th.noise_std * w.trace(), w.cwiseProduct(fit.signal).sum(),
+            0.5 * w.cwiseProduct(fit.signal.cwiseProduct(distances)).sum() / l2};
+  }
+  static double Clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
+  GpHyperparameters Clamp(const GpHyperparameters& th) const {
+    const auto& s = params_.hyperparameters;
+    return {Clamp(th.noise_std, s.lower.noise_std, s.upper.noise_std),
+            Clamp(th.signal_std, s.lower.signal_std, s.upper.signal_std),
+            Clamp(th.length_scale, s.lower.length_scale, s.upper.length_scale)};
+  }
+  void UpdateHyperparameters() {
+    const auto& s = params_.hyperparameters;
+    const int n = static_cast<int>(inputs_.size());
+    for (int k = 0; k < static_cast<int>(theta_.size()); ++k) {
+      Eigen::VectorXd y(n);
+      for (int i = 0; i < n; ++i) y(i) = targets_[i](k);
+      const GpHyperparameters start = Clamp(theta_[k]);
+      theta_[k] = start;
+      const Fit at_start = FitAt(y, start);
+      if (!at_start.ok) {
+        ++failed_fits_;
+        alpha_[k] = Eigen::VectorXd::Zero(n);
+        if (s.gradient_steps > 0) ++rejected_;
+        continue;
+      }
+      alpha_[k] = at_start.alpha;
+      if (s.gradient_steps == 0) continue;
+      GpHyperparameters th = start, last = start;
+      Fit current = at_start;
+      for (int step = 0; step < s.gradient_steps; ++step) {
+        if (step > 0) {
+          Fit refit = FitAt(y, th);
+          if (!refit.ok) {
+            th = last;
+            break;
+          }
+          current = refit;
+        }
+        last = th;
+        const double max_step = HyperparameterUpdateSettings::kMaxLogStep;
+        const Eigen::Vector3d log_step =
+            (s.step_size * (1.0 / n) * Gradient(current, th)).cwiseMax(-max_step).cwiseMin(max_step);
+        th = Clamp({th.noise_std * std::exp(log_step(0)), th.signal_std * std::exp(log_step(1)),
+                    th.length_scale * std::exp(log_step(2))});
+      }
+      const double e = s.smoothing;
+      const GpHyperparameters candidate =
+          Clamp({(1 - e) * start.noise_std + e * th.noise_std, (1 - e) * start.signal_std + e * th.signal_std,
+                 (1 - e) * start.length_scale + e * th.length_scale});
+      bool accepted = false;
+      if (candidate.noise_std != start.noise_std || candidate.signal_std != start.signal_std ||
+          candidate.length_scale != start.length_scale) {
+        const Fit at_candidate = FitAt(y, candidate);
+        accepted = at_candidate.ok && at_candidate.log_likelihood > at_start.log_likelihood;
+        if (accepted) {
+          theta_[k] = candidate;
+          alpha_[k] = at_candidate.alpha;
+        }
+      }
+      ++(accepted ? accepted_ : rejected_);
+    }
+  }
+
+  std::shared_ptr<const InverseDynamicsModel> model_;
+  GaussianProcessErrorModel::Params params_;
+  std::unique_ptr<BlockWorkspace> workspace_;
+  std::deque<Eigen::VectorXd> inputs_, targets_;
+  std::vector<GpHyperparameters> theta_;
+  std::vector<Eigen::VectorXd> alpha_;
+  Eigen::VectorXd psi_, previous_q_, previous_qdot_, previous_tau_;
+  bool has_previous_ = false;
+  long accepted_ = 0, rejected_ = 0, failed_fits_ = 0;
+};
+
+std::shared_ptr<const InverseDynamicsModel> KukaModel() {
+  static const auto model = std::make_shared<const ChainInverseDynamicsModel>(KukaLwr4Chain());
+  return model;
+}
+
+const KukaSignals& Signals() {
+  static const KukaSignals signals = MakeKukaSignals(*KukaModel());
+  return signals;
+}
+
+/// Times each iteration (one tick) with the steady clock; reports the median and p99 [us].
+class TickTimer {
+ public:
+  explicit TickTimer(benchmark::State& state) : state_(state) {
+    samples_.reserve(static_cast<std::size_t>(state.max_iterations));
+  }
+  void Start() { start_ = std::chrono::steady_clock::now(); }
+  void Stop() {
+    samples_.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start_).count());
+  }
+  ~TickTimer() {
+    const SampleSummary summary = SummarizeSamples(samples_);
+    state_.counters["median_us"] = summary.median;
+    state_.counters["p99_us"] = summary.p99;
+  }
+
+ private:
+  benchmark::State& state_;
+  std::vector<double> samples_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+/// The 7-joint block in a diagram: EvaluateOutputs + ApplyDiscreteUpdates per tick, window full.
+void BM_GpBlockTick7(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  DiagramBuilder builder;
+  auto& source = builder.Add<SignalSource>("signals", Signals());
+  auto& gp = builder.Add<GaussianProcessErrorModel>("gp", KukaModel(), KukaGpParams(n), kKukaTick);
+  for (const char* port : {"q", "qdot", "qdd_desired", "qdd_actual", "tau"}) {
+    builder.Connect(source.output(port), gp.input(port));
+  }
+  const Diagram diagram = builder.Build();
+  std::unique_ptr<Context> context = diagram.CreateContext();
+  std::int64_t tick = 0;
+  const auto step = [&] {
+    context->SetTick(tick, static_cast<double>(tick) * kKukaTick);
+    diagram.EvaluateOutputs(*context);
+    diagram.ApplyDiscreteUpdates(*context);
+    ++tick;
+  };
+  while (tick < n + 10) step();
+  const std::int64_t updates_before = gp.AcceptedUpdates(*context) + gp.RejectedUpdates(*context);
+  const std::int64_t accepted_before = gp.AcceptedUpdates(*context);
+  {
+    TickTimer timer(state);
+    for (auto _ : state) {
+      timer.Start();
+      step();
+      timer.Stop();
+    }
+  }
+  const double updates =
+      static_cast<double>(gp.AcceptedUpdates(*context) + gp.RejectedUpdates(*context) - updates_before);
+  state.counters["accept_rate"] = static_cast<double>(gp.AcceptedUpdates(*context) - accepted_before) / updates;
+  state.counters["jitter"] = static_cast<double>(gp.JitterRecoveries(*context));
+}
+
+/// The same ticks through ReferenceGpErrorModel.
+void BM_GpReferenceTick7(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const KukaSignals& x = Signals();
+  ReferenceGpErrorModel reference(KukaModel(), KukaGpParams(n));
+  int tick = 0;
+  const auto step = [&] {
+    const int c = tick % kKukaSamples;
+    benchmark::DoNotOptimize(
+        reference.Tick(x.q.col(c), x.qdot.col(c), x.qdd_desired.col(c), x.qdd_actual.col(c), x.tau.col(c)));
+    ++tick;
+  };
+  while (tick < n + 10) step();
+  const long accepted_before = reference.accepted(), updates_before = reference.accepted() + reference.rejected();
+  {
+    TickTimer timer(state);
+    for (auto _ : state) {
+      timer.Start();
+      step();
+      timer.Stop();
+    }
+  }
+  state.counters["accept_rate"] = static_cast<double>(reference.accepted() - accepted_before) /
+                                  static_cast<double>(reference.accepted() + reference.rejected() - updates_before);
+}
+
 void Configure(benchmark::internal::Benchmark* benchmark) {
   benchmark->Unit(benchmark::kMicrosecond)->MinTime(0.1)->Repetitions(5)->ReportAggregatesOnly(true);
   benchmark->ComputeStatistics("max",
@@ -153,6 +505,8 @@ BENCHMARK(BM_GpPlanarTick)->ArgName("N")->Arg(25)->Arg(50)->Arg(100)->Apply(Conf
 BENCHMARK(BM_GpFit)->ArgName("N")->Arg(25)->Arg(50)->Arg(100)->Apply(Configure);
 BENCHMARK(BM_GpGradient)->ArgName("N")->Arg(25)->Arg(50)->Arg(100)->Apply(Configure);
 BENCHMARK(BM_GpSquaredDistances)->ArgNames({"N", "D"})->ArgsProduct({{50}, {6, 21}})->Apply(Configure);
+BENCHMARK(BM_GpBlockTick7)->ArgName("N")->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Apply(Configure);
+BENCHMARK(BM_GpReferenceTick7)->ArgName("N")->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Apply(Configure);
 
 }  // namespace
 }  // namespace idlearn
