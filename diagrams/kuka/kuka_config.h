@@ -22,7 +22,10 @@ struct KukaConfig {
     gp.prediction_smoothing = 0.1;
     gp.hyperparameters.smoothing = 0.5;
     gp.hyperparameters.step_size = 1.0;
-    gp.hyperparameters.lower.noise_std = 1e-2;
+    // A noise floor of 0.05 N m, above the 0.01 N m torque noise: the targets tau - tau_model(qdd_a) also carry the
+    // acceleration noise times M_hat (about 0.1 N m on the shoulder). With 0.01 a 120 s run that holds its last goal
+    // for 100 s diverged at 109.6 s (the window of a resting arm is nearly one point, K nearly singular).
+    gp.hyperparameters.lower.noise_std = 0.05;
     gp.initial = GpHyperparameters{1.0, 3.0, 3.0};
     // 1e-7: 5 Dormand-Prince steps per 1 ms tick instead of 8 on the friction-stiff arm, 7e-10 rad per tick and
     // 1e-9 rad over a 1 s open-loop replay against a 1e-12 reference (tests/bench/kuka_plant_bench.cpp).
