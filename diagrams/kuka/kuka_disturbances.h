@@ -3,8 +3,10 @@
 /// What the KUKA experiments add to the arm that its rigid-body model does not know: friction of the true
 /// arm, a torque bias and noise on the command, acceleration and encoder noise.
 
+#include <cstdint>
 #include <vector>
 
+#include "blocks/noise_injector.h"
 #include "plants/joint_friction.h"
 
 namespace idlearn {
@@ -23,5 +25,13 @@ struct KukaDisturbances {
 /// The true arm's per-joint friction: KukaLwr4JointFriction() scaled by friction_scale, or none (empty)
 /// when friction is off or its scale is 0.
 std::vector<JointFriction::Params> KukaTrueArmFriction(const KukaDisturbances& disturbances);
+
+/// The noise on the commanded torque: the per-joint bias KukaTorqueBiases(seed, torque_bias_nm) plus Gaussian
+/// noise of std torque_noise_std_nm, on every joint of the arm.
+NoiseInjector::Params KukaTorqueNoise(const KukaDisturbances& disturbances, std::int64_t seed);
+/// Gaussian noise of std encoder_noise_std_rad on the measured positions.
+NoiseInjector::Params KukaEncoderNoise(const KukaDisturbances& disturbances);
+/// Noise on the measured accelerations, std acceleration_noise_std + acceleration_noise_relative_std |qdd|.
+NoiseInjector::Params KukaAccelerationNoise(const KukaDisturbances& disturbances);
 
 }  // namespace idlearn

@@ -13,7 +13,6 @@
 #include "blocks/rbd_feedforward.h"
 #include "blocks/tracking_policy.h"
 #include "diagrams/kuka/kuka_policies.h"
-#include "diagrams/kuka/kuka_torque_biases.h"
 #include "plants/chain_inverse_dynamics_model.h"
 #include "plants/kuka_lwr4_model.h"
 
@@ -59,16 +58,12 @@ KukaExcitationExperiment::KukaExcitationExperiment(const KukaFitConfig& config) 
   auto& tracking = builder.Add<TrackingPolicy>("tracking", n, config.kp, config.kd);
   auto& feedforward =
       builder.Add<RbdFeedforward>("rbd_feedforward", std::make_shared<ChainInverseDynamicsModel>(chain));
-  NoiseInjector::Params actuation = NoiseInjector::GaussianNoise(n, config.disturbances.torque_noise_std_nm);
-  actuation.bias = KukaTorqueBiases(config.seed, config.disturbances.torque_bias_nm);
-  auto& torque_noise = builder.Add<NoiseInjector>("torque_noise", actuation);
+  auto& torque_noise = builder.Add<NoiseInjector>("torque_noise", KukaTorqueNoise(config.disturbances, config.seed));
   auto& plant = builder.Add<ChainPlant>("arm", chain, TrueArm(config));
-  auto& encoder_noise = builder.Add<NoiseInjector>(
-      "encoder_noise", NoiseInjector::GaussianNoise(n, config.disturbances.encoder_noise_std_rad));
+  auto& encoder_noise = builder.Add<NoiseInjector>("encoder_noise", KukaEncoderNoise(config.disturbances));
   auto& estimator = builder.Add<FiniteDifferenceEstimator>("finite_difference", n, dt);
-  NoiseInjector::Params acceleration = NoiseInjector::GaussianNoise(n, config.disturbances.acceleration_noise_std);
-  acceleration.relative_std = Eigen::VectorXd::Constant(n, config.disturbances.acceleration_noise_relative_std);
-  auto& acceleration_noise = builder.Add<NoiseInjector>("acceleration_noise", acceleration);
+  auto& acceleration_noise =
+      builder.Add<NoiseInjector>("acceleration_noise", KukaAccelerationNoise(config.disturbances));
 
   builder.Connect(trajectory.output("q_ref"), tracking.input("q_ref"));
   builder.Connect(trajectory.output("qdot_ref"), tracking.input("qdot_ref"));

@@ -14,7 +14,6 @@
 #include "blocks/noise_injector.h"
 #include "blocks/rbd_feedforward.h"
 #include "diagrams/kuka/kuka_policies.h"
-#include "diagrams/kuka/kuka_torque_biases.h"
 #include "plants/chain_inverse_dynamics_model.h"
 #include "plants/kuka_lwr4_model.h"
 #include "plants/provided_robots.h"
@@ -60,12 +59,10 @@ KukaScenario::KukaScenario(const KukaConfig& config) : config_(config) {
   DiagramBuilder builder;
   auto& sequencer = builder.Add<LqrPolicySequencer>("policy", KukaPolicySequencerParams(config.policy, settings));
   auto& plant = builder.Add<ChainPlant>("arm", chain, TrueArm(config));
-  NoiseInjector::Params encoder = NoiseInjector::GaussianNoise(n, config.disturbances.encoder_noise_std_rad);
-  auto& encoder_noise = builder.Add<NoiseInjector>("encoder_noise", encoder);
+  auto& encoder_noise = builder.Add<NoiseInjector>("encoder_noise", KukaEncoderNoise(config.disturbances));
   auto& estimator = builder.Add<FiniteDifferenceEstimator>("finite_difference", n, dt);
-  NoiseInjector::Params acceleration = NoiseInjector::GaussianNoise(n, config.disturbances.acceleration_noise_std);
-  acceleration.relative_std = Eigen::VectorXd::Constant(n, config.disturbances.acceleration_noise_relative_std);
-  auto& acceleration_noise = builder.Add<NoiseInjector>("acceleration_noise", acceleration);
+  auto& acceleration_noise =
+      builder.Add<NoiseInjector>("acceleration_noise", KukaAccelerationNoise(config.disturbances));
   auto& true_estimator = builder.Add<FiniteDifferenceEstimator>("true_finite_difference", n, dt);
   const Eigen::VectorXd upper = KukaJointUpperLimitsRad();
   auto& limits = builder.Add<JointLimitMonitor>("joint_limits", -upper, upper, dt);
@@ -73,9 +70,7 @@ KukaScenario::KukaScenario(const KukaConfig& config) : config_(config) {
   const bool use_offset = config.variant != ControllerVariant::kNone;
   const bool use_gp = config.variant == ControllerVariant::kGpConst;
   auto& torque = builder.Add<Adder>("torque", 1 + (use_offset ? 1 : 0) + (use_gp ? 1 : 0), n);
-  NoiseInjector::Params actuation = NoiseInjector::GaussianNoise(n, config.disturbances.torque_noise_std_nm);
-  actuation.bias = KukaTorqueBiases(config.seed, config.disturbances.torque_bias_nm);
-  auto& torque_noise = builder.Add<NoiseInjector>("torque_noise", actuation);
+  auto& torque_noise = builder.Add<NoiseInjector>("torque_noise", KukaTorqueNoise(config.disturbances, config.seed));
 
   builder.Connect(plant.output("q"), encoder_noise.input("signal"));
   builder.Connect(encoder_noise.output("corrupted"), estimator.input("q"));
