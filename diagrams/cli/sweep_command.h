@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <utility>
@@ -33,8 +34,21 @@ struct SweepResults {
   int workers = 1;
 };
 
+/// "learning_rate=100, seed=2": the swept keys' values of `config` (empty for a single run).
+template <class Config>
+std::string SweptValues(const ConfigSchema<Config>& schema, const ScenarioFile<Config>& file, const Config& config) {
+  std::string text;
+  for (const auto& [key, value] : schema.Flatten(config)) {
+    for (const SweepAxis& axis : file.sweep) {
+      if (axis.key == key) text += (text.empty() ? "" : ", ") + key + "=" + value;
+    }
+  }
+  return text;
+}
+
 /// Runs every configuration of `file`'s sweep with `run` (Config -> Result) on the threads `options` and the
-/// file ask for, reporting progress on stderr (unless quiet).
+/// file ask for, reporting progress on stderr (unless quiet). A run that throws stops the sweep; its error is
+/// rethrown as std::runtime_error naming the run's swept values.
 template <class Result, class Config, class Run>
 SweepResults<Result> RunScenarioSweep(const ConfigSchema<Config>& schema, const ScenarioFile<Config>& file,
                                       const RunOptions& options, Run run) {
@@ -47,7 +61,15 @@ SweepResults<Result> RunScenarioSweep(const ConfigSchema<Config>& schema, const 
                            results.workers);
   ProgressLine progress(stderr, ProgressLine::IsTerminal(stderr));
   const auto start = std::chrono::steady_clock::now();
-  results.runs = RunSweep<Result>(configs, results.workers, run, [&](int done, int total) {
+  const auto named_run = [&](const Config& config) {
+    try {
+      return run(config);
+    } catch (const std::exception& e) {
+      const std::string values = SweptValues(schema, file, config);
+      throw std::runtime_error(values.empty() ? std::string(e.what()) : "run " + values + ": " + e.what());
+    }
+  };
+  results.runs = RunSweep<Result>(configs, results.workers, named_run, [&](int done, int total) {
     if (!options.quiet) progress.Report(done, total);
   });
   results.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

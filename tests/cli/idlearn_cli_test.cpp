@@ -185,6 +185,15 @@ TEST_F(CliTest, KukaTrajectoryWritesTheRunsPerTickLogAndPerJointMetrics) {
   EXPECT_EQ(nlohmann::json::parse(ReadFile(out / "summary.json")).at("config").at("model.urdf"), "kuka_lwr4_fitted");
 }
 
+TEST_F(CliTest, ARunFailingInsideASweepIsNamedByItsSweptValues) {
+  // eta = 100 makes the offset diverge within milliseconds and the integrator give up.
+  const Invocation r =
+      Invoke({"run", "kuka_single", "--set", "duration_sec=0.05", "--set", "variant=CONST", "--set",
+              "sweep.learning_rate=[0.01,100]", "--threads", "1", "--quiet", "--out", (scratch_ / "failing").string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("run learning_rate=100: "), std::string::npos) << r.err;
+}
+
 TEST_F(CliTest, KukaRunWritesTablesAndEverySweptKey) {
   const fs::path out = scratch_ / "kuka";
   const Invocation r = Invoke({"run", "kuka_single", "--set", "duration_sec=0.05", "--set", "sweep.policy=[2,3]",
