@@ -8,12 +8,10 @@ option(IDLEARN_BUILD_APPS "Build the idlearn command-line application" ON)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif()
-# -O2 everywhere; NDEBUG is added per target (never for code that includes Simbody headers, see
-# docs/architecture.md "Build flags").
-set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+# Release (-O2) by default; NDEBUG is added per target, never for code that includes Simbody headers;
+# IDLEARN_SANITIZE=address,undefined instruments every target (docs/build_types.md).
+include(cmake/IdlearnBuildTypes.cmake)
+include(cmake/IdlearnSanitize.cmake)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 

@@ -32,3 +32,8 @@ add_test(NAME format.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/che
 add_test(NAME cmake.configures_without_test_packages
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/no_test_packages
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/configure_without_test_packages.cmake)
+# The NDEBUG rule for Simbody in Debug, Release, RelWithDebInfo and MinSizeRel (a tiny project built in each).
+add_test(NAME cmake.ndebug_rule_all_build_types
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/ndebug_rule
+                 -DCMAKE_GENERATOR=${CMAKE_GENERATOR} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ndebug_rule_test.cmake)

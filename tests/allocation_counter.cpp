@@ -2,6 +2,48 @@
 
 #include <atomic>
 #include <cstddef>
+#include <cstdlib>
+
+// Two ways to see every heap allocation of the process. A sanitizer that brings its own allocator
+// (AddressSanitizer, ThreadSanitizer, LeakSanitizer) intercepts malloc and free: memory taken from glibc
+// behind its back would reach its free() and abort, so under one the counter registers a malloc hook
+// with the sanitizer's allocator instead. Without one, the C allocator is interposed. The choice is made
+// at compile time: GCC and Clang announce ASan and TSan; LeakSanitizer alone is announced by
+// IDLEARN_SANITIZER_ALLOCATOR, which the IDLEARN_SANITIZE option defines (cmake/IdlearnSanitize.cmake).
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__) || defined(IDLEARN_SANITIZER_ALLOCATOR)
+#define IDLEARN_COUNT_WITH_SANITIZER_HOOKS 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#define IDLEARN_COUNT_WITH_SANITIZER_HOOKS 1
+#endif
+#endif
+
+namespace {
+std::atomic<bool> counting{false};
+std::atomic<std::int64_t> allocations{0};
+inline void Note() {
+  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
+#if defined(IDLEARN_COUNT_WITH_SANITIZER_HOOKS)
+
+// From <sanitizer/allocator_interface.h> (not shipped with every compiler): the sanitizer's allocator
+// calls malloc_hook after every allocation (malloc, calloc, realloc, aligned allocations, operator new)
+// and free_hook before every deallocation. Returns 0 if no hook slot is left.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+
+namespace {
+void CountAllocation(const volatile void*, std::size_t) { Note(); }
+void IgnoreDeallocation(const volatile void*) {}
+void InstallHooksOnce() {
+  static const bool installed = __sanitizer_install_malloc_and_free_hooks(&CountAllocation, &IgnoreDeallocation) != 0;
+  if (!installed) std::abort();  // a counter that cannot count would let every allocation test pass
+}
+}  // namespace
+
+#else
 
 // glibc's allocator entry points, used by the interposed functions below.
 extern "C" {
@@ -12,11 +54,7 @@ void* __libc_memalign(std::size_t alignment, std::size_t size);
 }
 
 namespace {
-std::atomic<bool> counting{false};
-std::atomic<std::int64_t> allocations{0};
-inline void Note() {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-}
+void InstallHooksOnce() {}
 }  // namespace
 
 // Interpose the C allocator: operator new, Eigen, SUNDIALS and Simbody all allocate through these.
@@ -48,9 +86,12 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
 }
 }
 
+#endif
+
 namespace idlearn::testing {
 
 ScopedAllocationCounter::ScopedAllocationCounter() {
+  InstallHooksOnce();
   allocations.store(0);
   counting.store(true);
 }

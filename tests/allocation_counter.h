@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// Counts every heap allocation (malloc, calloc, realloc, aligned allocations and thus operator new) made
-/// by any thread of the test binary while a ScopedAllocationCounter is alive.
+/// by any thread of the test binary while a ScopedAllocationCounter is alive, also under AddressSanitizer,
+/// ThreadSanitizer and LeakSanitizer (through their allocator hooks; see allocation_counter.cpp).
 
 #include <cstdint>
 
