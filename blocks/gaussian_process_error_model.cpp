@@ -48,8 +48,8 @@ void Require(bool ok, const std::string& message) {
 /// If the cached window differs from `inputs` in column `slot` only (the window slid or grew by one
 /// point), only row and column `slot` are computed: the same values as ComputeSquaredDistances, as
 /// |a - b|^2 is evaluated in the same order either way. Otherwise (first tick, a Context whose state was
-/// set from outside) the whole matrix is.
-void UpdateDistances(const Eigen::Ref<const Eigen::MatrixXd>& inputs, int slot, GpWorkspace& ws) {
+/// set from outside) the whole matrix is. Returns true in the first case.
+bool UpdateDistances(const Eigen::Ref<const Eigen::MatrixXd>& inputs, int slot, GpWorkspace& ws) {
   const int count = static_cast<int>(inputs.cols());
   const int cached = ws.distance_count;
   bool incremental = cached >= 0 && (cached == count || (cached + 1 == count && slot == cached));
@@ -69,6 +69,7 @@ void UpdateDistances(const Eigen::Ref<const Eigen::MatrixXd>& inputs, int slot, 
     ws.distance_inputs.leftCols(count) = inputs;
   }
   ws.distance_count = count;
+  return incremental;
 }
 
 }  // namespace
@@ -85,6 +86,10 @@ GaussianProcessErrorModel::GaussianProcessErrorModel(std::shared_ptr<const Inver
   Require(params_.prediction_smoothing > 0.0 && params_.prediction_smoothing <= 1.0,
           "prediction_smoothing (kappa) must be in (0, 1], got " + std::to_string(params_.prediction_smoothing));
   ValidateHyperparameterUpdateSettings(params_.hyperparameters);
+  Require(
+      params_.hyperparameter_period_ticks >= 1 && params_.hyperparameter_period_ticks <= kMaxHyperparameterPeriodTicks,
+      "hyperparameter_period_ticks must be in [1, " + std::to_string(kMaxHyperparameterPeriodTicks) + "], got " +
+          std::to_string(params_.hyperparameter_period_ticks));
   const auto& lo = params_.hyperparameters.lower;
   const auto& hi = params_.hyperparameters.upper;
   const auto& th = params_.initial;
@@ -119,6 +124,7 @@ GaussianProcessErrorModel::GaussianProcessErrorModel(std::shared_ptr<const Inver
   jitter_recoveries_ = DeclareDiscreteState("jitter_recoveries", Eigen::VectorXd::Zero(1));
   accepted_updates_ = DeclareDiscreteState("accepted_hyperparameter_updates", Eigen::VectorXd::Zero(1));
   rejected_updates_ = DeclareDiscreteState("rejected_hyperparameter_updates", Eigen::VectorXd::Zero(1));
+  fit_updates_ = DeclareDiscreteState("fit_updates", Eigen::VectorXd::Zero(1));
   DeclarePeriodicUpdate(period_sec, &GaussianProcessErrorModel::Update);
 }
 
@@ -192,23 +198,36 @@ void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValu
 
   const int count = static_cast<int>(window_count);
   if (ingested && count >= 2) {
-    // Algorithm 1, line 7: warm-started hyperparameter step, epsilon smoothing, likelihood acceptance.
+    // Algorithm 1, line 7: warm-started hyperparameter step, epsilon smoothing, likelihood acceptance
+    // (every joint at every update in the paper's algorithm; spread over the updates in the amortised mode).
     const Eigen::Map<const Eigen::MatrixXd> inputs(next.get(window_inputs_).data(), input_dim_, n);
     const Eigen::Map<const Eigen::MatrixXd> targets(next.get(window_targets_).data(), n, j);
     auto distances = ws.distances.topLeftCorner(count, count);
-    UpdateDistances(inputs.leftCols(count), ingested_slot, ws);
+    // The fits of the last update hold the cached window; if only point `ingested_slot` changed since,
+    // they are updated in O(N^2).
+    const Eigen::Index changed_point = UpdateDistances(inputs.leftCols(count), ingested_slot, ws) ? ingested_slot : -1;
+    double& fit_updates = next.get(fit_updates_)[0];
+    const auto update = static_cast<std::int64_t>(fit_updates);
+    fit_updates += 1.0;
     VectorView theta = next.get(theta_);
     Eigen::Map<Eigen::MatrixXd> alpha(next.get(alpha_).data(), n, j);
     for (int k = 0; k < j; ++k) {
       GpHyperparameters smoothed{theta[3 * k], theta[3 * k + 1], theta[3 * k + 2]};
       SquaredExponentialGp& gp = ws.gps[k];
       const std::int64_t jitter_before = gp.jitter_recoveries();
-      const HyperparameterUpdateResult result =
-          UpdateSmoothedHyperparameters(distances, targets.col(k).head(count), params_.hyperparameters, &smoothed, &gp);
-      next.get(jitter_recoveries_)[0] += static_cast<double>(gp.jitter_recoveries() - jitter_before);
-      if (params_.hyperparameters.gradient_steps > 0) {
-        next.get(result.accepted ? accepted_updates_ : rejected_updates_)[0] += 1.0;
+      const auto window_targets = targets.col(k).head(count);
+      if (TakesHyperparameterStep(update, k)) {
+        const HyperparameterUpdateResult result = UpdateSmoothedHyperparameters(
+            distances, window_targets, params_.hyperparameters, &smoothed, &gp, changed_point);
+        if (params_.hyperparameters.gradient_steps > 0) {
+          next.get(result.accepted ? accepted_updates_ : rejected_updates_)[0] += 1.0;
+        }
+      } else if (changed_point >= 0) {
+        gp.FitChangedPoint(distances, window_targets, smoothed, changed_point);
+      } else {
+        gp.Fit(distances, window_targets, smoothed);
       }
+      next.get(jitter_recoveries_)[0] += static_cast<double>(gp.jitter_recoveries() - jitter_before);
       theta.segment<3>(3 * k) << smoothed.noise_std, smoothed.signal_std, smoothed.length_scale;
       alpha.col(k).setZero();
       if (gp.size() == count) alpha.col(k).head(count) = gp.alpha();
@@ -219,6 +238,11 @@ void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValu
   next.get(previous_qdot_) = context.input(qdot_);
   next.get(previous_tau_) = context.input(tau_);
   next.get(has_previous_)[0] = 1.0;
+}
+
+bool GaussianProcessErrorModel::TakesHyperparameterStep(std::int64_t update, int joint) const {
+  const int period = params_.hyperparameter_period_ticks;
+  return update % period == joint % period;
 }
 
 std::int64_t GaussianProcessErrorModel::RejectedSamples(const Context& context) const {

@@ -32,6 +32,11 @@ namespace idlearn {
 ///
 /// A point with a non-finite value is rejected and counted (RejectedSamples), never ingested; a kernel
 /// matrix that needs diagonal jitter to factorise is counted (JitterRecoveries).
+///
+/// Cost per update with N points: the paper's algorithm takes, per joint, an O(N^2) update of the fit at
+/// theta_s for the slid window, the gradient (K^-1, N^3 / 3 multiply-adds) and the candidate's
+/// factorisation (N^3 / 6); the amortised mode (Params::hyperparameter_period_ticks) only the O(N^2)
+/// update between steps.
 class GaussianProcessErrorModel final : public Block {
  public:
   /// Configuration; ranges are checked by the constructor.
@@ -41,7 +46,13 @@ class GaussianProcessErrorModel final : public Block {
     double prediction_smoothing = 0.1;             ///< kappa in (0, 1]
     HyperparameterUpdateSettings hyperparameters;  ///< epsilon, steps, step size, bounds
     GpHyperparameters initial{1.0, 3.0, 1.0};      ///< theta at t = 0 (within the bounds)
+    /// k in [1, kMaxHyperparameterPeriodTicks]: 1 is the paper's algorithm (every joint takes a
+    /// hyperparameter step at every update); k > 1 is the amortised mode: joint j takes its step at the
+    /// updates u with u mod k == j mod k (spread over the ticks), and at the others its fit is updated for
+    /// the slid window at fixed hyperparameters in O(N^2).
+    int hyperparameter_period_ticks = 1;
   };
+  static constexpr int kMaxHyperparameterPeriodTicks = 1000000;
 
   /// `model` is the approximate model whose error is learned. Throws std::invalid_argument naming the
   /// parameter and its allowed range.
@@ -65,6 +76,8 @@ class GaussianProcessErrorModel final : public Block {
   void Update(const BlockContext& context, DiscreteValues& next) const;
   /// Writes this tick's smoothed prediction Psi[k] (state unchanged).
   void Predict(const BlockContext& context, double* psi) const;
+  /// Whether joint `joint` takes a hyperparameter step at update number `update`.
+  bool TakesHyperparameterStep(std::int64_t update, int joint) const;
 
   std::shared_ptr<const InverseDynamicsModel> model_;
   Params params_;
@@ -83,6 +96,7 @@ class GaussianProcessErrorModel final : public Block {
   DiscreteStateIndex rejected_samples_;                           // non-finite points not ingested
   DiscreteStateIndex jitter_recoveries_;
   DiscreteStateIndex accepted_updates_, rejected_updates_;  // hyperparameter steps by the likelihood rule
+  DiscreteStateIndex fit_updates_;                          // updates that refitted the window so far
 };
 
 }  // namespace idlearn

@@ -49,7 +49,16 @@ void AddGaussianProcessKeys(ConfigSchema<Config>& schema,
             return gp(copy).hyperparameters.gradient_steps;
           })
       .Real("gp.step_size", positive, "log-space step per unit mean log-likelihood gradient",
-            [gp](Config& c) -> double& { return gp(c).hyperparameters.step_size; });
+            [gp](Config& c) -> double& { return gp(c).hyperparameters.step_size; })
+      .Integer(
+          "gp.hyperparameter_period_ticks", 1, GaussianProcessErrorModel::kMaxHyperparameterPeriodTicks,
+          "hyperparameter step of each joint every k ticks: 1 = the paper's algorithm, k > 1 = amortised "
+          "(joints' steps spread over the ticks, O(N^2) refits in between)",
+          [gp](Config& c, std::int64_t v) { gp(c).hyperparameter_period_ticks = static_cast<int>(v); },
+          [gp](const Config& c) {
+            Config copy = c;
+            return gp(copy).hyperparameter_period_ticks;
+          });
   const char* names[3] = {"noise_std", "signal_std", "length_scale"};
   const char* meanings[3] = {"sigma_y [N or N m]", "sigma_f [N or N m]", "lambda [input units]"};
   for (int i = 0; i < 3; ++i) {

@@ -61,7 +61,8 @@ void ValidateHyperparameterUpdateSettings(const HyperparameterUpdateSettings& se
 HyperparameterUpdateResult UpdateSmoothedHyperparameters(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances,
                                                          const Eigen::Ref<const Eigen::VectorXd>& targets,
                                                          const HyperparameterUpdateSettings& settings,
-                                                         GpHyperparameters* smoothed, SquaredExponentialGp* gp) {
+                                                         GpHyperparameters* smoothed, SquaredExponentialGp* gp,
+                                                         Eigen::Index changed_point) {
   ValidateHyperparameterUpdateSettings(settings);
   if (smoothed == nullptr || gp == nullptr) {
     throw std::invalid_argument("UpdateSmoothedHyperparameters: smoothed and gp must not be null");
@@ -73,7 +74,9 @@ HyperparameterUpdateResult UpdateSmoothedHyperparameters(const Eigen::Ref<const 
 
   HyperparameterUpdateResult result;
   result.candidate = start;
-  if (!gp->Fit(squared_distances, targets, start)) {
+  const bool fitted_start = changed_point >= 0 ? gp->FitChangedPoint(squared_distances, targets, start, changed_point)
+                                               : gp->Fit(squared_distances, targets, start);
+  if (!fitted_start) {
     result.log_likelihood_before = result.log_likelihood_after = kMinusInfinity;
     return result;
   }

@@ -52,11 +52,14 @@ void ValidateHyperparameterUpdateSettings(const HyperparameterUpdateSettings& se
 ///  4. if L1 > L0, *smoothed = candidate, otherwise *smoothed keeps the clamped theta_s.
 /// On return `gp` holds the fit at the returned *smoothed (restored from a checkpoint on rejection, no
 /// refit), or is empty (size() == 0) if even the fit at theta_s failed. Any checkpoint of `gp` is
-/// discarded. No heap allocation. Throws std::invalid_argument for invalid settings, null pointers, or
-/// the argument errors of SquaredExponentialGp::Fit.
+/// discarded. If `changed_point` >= 0, the window differs from that of gp's current fit in this point
+/// only (see SquaredExponentialGp::FitChangedPoint), and step 1 updates that fit in O(n^2). No heap
+/// allocation. Throws std::invalid_argument for invalid settings, null pointers, or the argument errors
+/// of SquaredExponentialGp::Fit.
 HyperparameterUpdateResult UpdateSmoothedHyperparameters(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances,
                                                          const Eigen::Ref<const Eigen::VectorXd>& targets,
                                                          const HyperparameterUpdateSettings& settings,
-                                                         GpHyperparameters* smoothed, SquaredExponentialGp* gp);
+                                                         GpHyperparameters* smoothed, SquaredExponentialGp* gp,
+                                                         Eigen::Index changed_point = -1);
 
 }  // namespace idlearn

@@ -53,15 +53,15 @@ SquaredExponentialGp::SquaredExponentialGp(int capacity) : capacity_(capacity) {
   }
   for (FitSlot& slot : slots_) {
     slot.factor = Eigen::MatrixXd::Zero(capacity, capacity);
-    slot.length_scale_derivative = Eigen::MatrixXd::Zero(capacity, capacity);
     slot.kernel_exp = Eigen::MatrixXd::Zero(capacity, capacity);
     slot.distances = Eigen::MatrixXd::Zero(capacity, capacity);
     slot.exp_scale = std::numeric_limits<double>::quiet_NaN();
     slot.alpha = Eigen::VectorXd::Zero(capacity);
     slot.log_marginal_likelihood = -std::numeric_limits<double>::infinity();
   }
-  inverse_factor_ = Eigen::MatrixXd::Zero(capacity, capacity);
+  inverse_ = Eigen::MatrixXd::Zero(capacity, capacity);
   scratch_ = Eigen::VectorXd::Zero(capacity);
+  old_column_ = Eigen::VectorXd::Zero(capacity);
   last_changed_row_ = Eigen::VectorXi::Zero(capacity);
 }
 
@@ -149,22 +149,9 @@ void SquaredExponentialGp::FormKernel(Eigen::Index n, double jitter, Eigen::Inde
   }
 }
 
-void SquaredExponentialGp::FormLengthScaleDerivative(Eigen::Index n, Eigen::Index first, FitSlot& slot) {
-  const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
-  const double inverse_length_squared = 1.0 / (slot.theta.length_scale * slot.theta.length_scale);
-  const auto entry = [&](Eigen::Index i, Eigen::Index j) {
-    const double distance = slot.distances(i, j);
-    slot.length_scale_derivative(i, j) = signal_variance * slot.kernel_exp(i, j) * distance * inverse_length_squared;
-  };
-  if (first >= n) return;                                    // K unchanged
-  for (Eigen::Index j = 0; j < first; ++j) entry(first, j);  // row `first` left of the diagonal
-  for (Eigen::Index j = first; j < n; ++j) {
-    for (Eigen::Index i = j; i < n; ++i) entry(i, j);
-  }
-}
-
-bool SquaredExponentialGp::Fit(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances,
-                               const Eigen::Ref<const Eigen::VectorXd>& targets, const GpHyperparameters& theta) {
+void SquaredExponentialGp::CheckFitArguments(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances,
+                                             const Eigen::Ref<const Eigen::VectorXd>& targets,
+                                             const GpHyperparameters& theta) const {
   const Eigen::Index n = targets.size();
   if (n < 1 || n > capacity_) {
     throw std::invalid_argument("SquaredExponentialGp::Fit: number of targets must be in [1, " +
@@ -182,6 +169,12 @@ bool SquaredExponentialGp::Fit(const Eigen::Ref<const Eigen::MatrixXd>& squared_
         std::to_string(theta.noise_std) + ", " + std::to_string(theta.signal_std) + ", " +
         std::to_string(theta.length_scale));
   }
+}
+
+bool SquaredExponentialGp::Fit(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances,
+                               const Eigen::Ref<const Eigen::VectorXd>& targets, const GpHyperparameters& theta) {
+  CheckFitArguments(squared_distances, targets, theta);
+  const Eigen::Index n = targets.size();
 
   // Write into the slot that does not hold the checkpoint. Its previous fit (if at the same
   // hyperparameters and without jitter) keeps its Cholesky columns left of the first changed row.
@@ -197,24 +190,21 @@ bool SquaredExponentialGp::Fit(const Eigen::Ref<const Eigen::MatrixXd>& squared_
 
   auto factor = slot.factor.topLeftCorner(n, n);
   const Eigen::Index first = RefreshKernelExp(squared_distances, reusable_size, slot);
-  FormLengthScaleDerivative(n, first, slot);
   double jitter = 0.0;
   bool factorised = false;
   if (first > 0) {
     // Row `first` of L by forward substitution with the unchanged leading factor, then the columns from
     // `first` on (the columns left of it are those of the reused factor).
-    const double signal_variance = theta.signal_std * theta.signal_std;
     if (first < n) {
-      auto row = scratch_.head(first);
-      for (Eigen::Index c = 0; c < first; ++c) row(c) = signal_variance * slot.kernel_exp(first, c);
-      factor.topLeftCorner(first, first).triangularView<Eigen::Lower>().solveInPlace(row);
-      factor.row(first).head(first) = row.transpose();
+      FactorRow(first, slot);
       FormKernel(n, 0.0, first, slot);
       factorised = CholeskyInPlace(factor, first);
     } else {
       factorised = true;  // K unchanged
     }
   }
+  // Columns kept from the previous factor keep its count of O(n^2) updates; a full factorisation resets it.
+  const bool partial = factorised;
   if (!factorised) {
     FormKernel(n, 0.0, 0, slot);
     factorised = CholeskyInPlace(factor);
@@ -236,6 +226,115 @@ bool SquaredExponentialGp::Fit(const Eigen::Ref<const Eigen::MatrixXd>& squared_
     ++jitter_recoveries_;
   }
 
+  if (!partial) slot.updates_since_factorisation = 0;
+  return FinishFit(targets, jitter, slot);
+}
+
+double SquaredExponentialGp::FactorRow(Eigen::Index s, FitSlot& slot) {
+  const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
+  auto row = scratch_.head(s);
+  for (Eigen::Index c = 0; c < s; ++c) row(c) = signal_variance * slot.kernel_exp(s, c);
+  slot.factor.topLeftCorner(s, s).triangularView<Eigen::Lower>().solveInPlace(row);
+  slot.factor.row(s).head(s) = row.transpose();
+  return signal_variance * slot.kernel_exp(s, s) + slot.theta.noise_std * slot.theta.noise_std - row.squaredNorm();
+}
+
+bool SquaredExponentialGp::UpdateFactorForChangedPoint(Eigen::Index n, Eigen::Index s, FitSlot& slot) {
+  // K = [A . .; k_s^T k_ss .; B k_Bs K_BB] in the order (points < s, s, points > s): the factor's rows < s
+  // and its columns < s stay. Row s follows by forward substitution; column s below the diagonal is
+  // (k_Bs - L_BA l_s) / l_ss; and as K_BB = L_BA L_BA^T + l_Bs l_Bs^T + L_BB L_BB^T holds before and after,
+  // the new L_BB is the Cholesky factor of L_BB L_BB^T + w w^T - v v^T (w: old column s, v: new one).
+  auto& factor = slot.factor;
+  const Eigen::Index below = n - s - 1;
+  auto w = old_column_.head(below);
+  w = factor.col(s).segment(s + 1, below);
+  const double pivot = FactorRow(s, slot);
+  if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
+  const double diagonal = std::sqrt(pivot);
+  factor(s, s) = diagonal;
+  if (below == 0) return true;
+  const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
+  auto v = factor.col(s).segment(s + 1, below);
+  v = signal_variance * slot.kernel_exp.col(s).segment(s + 1, below);
+  v.noalias() -= factor.block(s + 1, 0, below, s) * scratch_.head(s);
+  v *= 1.0 / diagonal;
+  // One sweep over the columns of L_BB: a rank-1 update by w (Givens) then a downdate by v (hyperbolic).
+  // v is copied: column s must keep it.
+  auto d = scratch_.head(below);
+  d = v;
+  for (Eigen::Index k = 0; k < below; ++k) {
+    const Eigen::Index c = s + 1 + k;
+    const double l = factor(c, c);
+    const double updated = std::hypot(l, w(k));
+    const double cos_update = updated / l, sin_update = w(k) / l;
+    const double downdated_squared = (updated - d(k)) * (updated + d(k));
+    if (!(downdated_squared > 0.0) || !std::isfinite(downdated_squared)) return false;
+    const double downdated = std::sqrt(downdated_squared);
+    const double cos_downdate = downdated / updated, sin_downdate = d(k) / updated;
+    factor(c, c) = downdated;
+    double* column = factor.col(c).data();
+    double* wk = w.data();
+    double* dk = d.data();
+    const double inverse_cos_update = 1.0 / cos_update, inverse_cos_downdate = 1.0 / cos_downdate;
+    for (Eigen::Index i = k + 1; i < below; ++i) {
+      const Eigen::Index r = s + 1 + i;
+      const double after_update = (column[r] + sin_update * wk[i]) * inverse_cos_update;
+      wk[i] = cos_update * wk[i] - sin_update * after_update;
+      const double after_downdate = (after_update - sin_downdate * dk[i]) * inverse_cos_downdate;
+      dk[i] = cos_downdate * dk[i] - sin_downdate * after_downdate;
+      column[r] = after_downdate;
+    }
+  }
+  return true;
+}
+
+bool SquaredExponentialGp::FitChangedPoint(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances,
+                                           const Eigen::Ref<const Eigen::VectorXd>& targets,
+                                           const GpHyperparameters& theta, Eigen::Index changed_point) {
+  CheckFitArguments(squared_distances, targets, theta);
+  const Eigen::Index n = targets.size();
+  FitSlot& slot = slots_[current_];
+  const Eigen::Index previous = slot.size;
+  const bool updatable = checkpoint_ < 0 && previous > 0 && slot.jitter == 0.0 &&
+                         SameHyperparameters(slot.theta, theta) && slot.exp_size == previous &&
+                         (n == previous || (n == previous + 1 && changed_point == previous)) && changed_point >= 0 &&
+                         changed_point < n && targets.allFinite();
+  if (!updatable || slot.updates_since_factorisation >= capacity_) {
+    // After capacity() updates the fit is factorised afresh (Fit would otherwise keep its leading columns).
+    if (updatable) slot.size = 0;
+    return Fit(squared_distances, targets, theta);
+  }
+
+  // Row and column `changed_point` of D and of the kernel's exponentials.
+  const Eigen::Index s = changed_point;
+  const double scale = slot.exp_scale;
+  for (Eigen::Index c = 0; c < s; ++c) {
+    slot.distances(s, c) = squared_distances(s, c);
+    slot.kernel_exp(s, c) = scale * squared_distances(s, c);
+  }
+  for (Eigen::Index c = 0; c < s; ++c) slot.kernel_exp(s, c) = KernelExp(slot.kernel_exp(s, c));  // strided row
+  double* exps = slot.kernel_exp.col(s).data();
+  for (Eigen::Index i = s; i < n; ++i) {
+    slot.distances(i, s) = squared_distances(i, s);
+    exps[i] = scale * squared_distances(i, s);
+  }
+  KernelExp(exps + s, exps + s, static_cast<int>(n - s));
+  slot.exp_size = static_cast<int>(n);
+  slot.size = 0;
+  slot.log_marginal_likelihood = -std::numeric_limits<double>::infinity();
+
+  if (!UpdateFactorForChangedPoint(n, s, slot)) {
+    // A full factorisation (with jitter if needed); the exponentials are current, so Fit only compares D.
+    return Fit(squared_distances, targets, theta);
+  }
+  ++slot.updates_since_factorisation;
+  ++factor_updates_;
+  return FinishFit(targets, 0.0, slot);
+}
+
+bool SquaredExponentialGp::FinishFit(const Eigen::Ref<const Eigen::VectorXd>& targets, double jitter, FitSlot& slot) {
+  const Eigen::Index n = targets.size();
+  const auto factor = slot.factor.topLeftCorner(n, n);
   auto alpha = slot.alpha.head(n);
   alpha = targets;
   const auto lower = factor.triangularView<Eigen::Lower>();
@@ -257,51 +356,59 @@ Eigen::Vector3d SquaredExponentialGp::LogLikelihoodGradient() {
   const FitSlot& slot = Current();
   const Eigen::Index n = slot.size;
   if (n == 0) throw std::logic_error("SquaredExponentialGp::LogLikelihoodGradient: no successful fit");
-  const auto factor = slot.factor.topLeftCorner(n, n);
-  const auto derivative = slot.length_scale_derivative.topLeftCorner(n, n);
   const auto alpha = slot.alpha.head(n);
-  auto inverse = inverse_factor_.topLeftCorner(n, n);
+  auto inverse = inverse_.topLeftCorner(n, n);
 
-  // U = L^-T in the upper triangle: column i of U is row i of L^-1, by forward substitution
-  // u_i = (e_i - sum_{k<i} L(i, k) u_k) / L(i, i) (contiguous column heads only).
-  for (Eigen::Index i = 0; i < n; ++i) {
-    auto column = inverse.col(i);
-    column.head(i).setZero();
-    for (Eigen::Index k = 0; k < i; ++k) column.head(k + 1) -= factor(i, k) * inverse.col(k).head(k + 1);
-    column(i) = 1.0;
-    column.head(i + 1) *= 1.0 / factor(i, i);
-  }
-
-  // K^-1 = U U^T, so tr(K^-1) = |U|_F^2 and tr(K^-1 M) = sum_k u_k^T M u_k for M = dK/dlog(lambda)
-  // (symmetric, lower triangle stored); also alpha^T M alpha.
-  double trace_inverse = 0.0;
-  double trace_length = 0.0;
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const auto u = inverse.col(k).head(k + 1);
-    trace_inverse += u.squaredNorm();
-    double quadratic = 0.0;
-    for (Eigen::Index j = 0; j <= k; ++j) {
-      const Eigen::Index below = k - j;
-      quadratic +=
-          u(j) * (derivative(j, j) * u(j) + 2.0 * derivative.col(j).segment(j + 1, below).dot(u.segment(j + 1, below)));
-    }
-    trace_length += quadratic;
-  }
-  double quadratic_length = 0.0;
-  for (Eigen::Index j = 0; j < n; ++j) {
+  // K^-1 =: Z from the last column to the first. With L = [a 0; l L2] and Z2 = (L2 L2^T)^-1 already known,
+  // Z = [(1/a - l^T z) / a, z^T; z, Z2] with z = -Z2 l / a: one symmetric matrix-vector product per
+  // column, n^3 / 3 multiply-adds in all. Z is stored in full (both triangles) so that the product is a
+  // plain column-major one.
+  for (Eigen::Index j = n - 1; j >= 0; --j) {
     const Eigen::Index below = n - j - 1;
-    quadratic_length +=
-        alpha(j) * (derivative(j, j) * alpha(j) + 2.0 * derivative.col(j).tail(below).dot(alpha.tail(below)));
+    const double inverse_pivot = 1.0 / slot.factor(j, j);
+    if (below == 0) {
+      inverse(j, j) = inverse_pivot * inverse_pivot;
+      continue;
+    }
+    const auto l = slot.factor.col(j).segment(j + 1, below);
+    auto z = inverse.col(j).segment(j + 1, below);
+    z.noalias() = inverse.block(j + 1, j + 1, below, below) * l;
+    z *= -inverse_pivot;
+    inverse(j, j) = (inverse_pivot - l.dot(z)) * inverse_pivot;
+    inverse.row(j).segment(j + 1, below) = z.transpose();
   }
 
-  // dK/dlog sigma_y = 2 sigma_y^2 I; dK/dlog sigma_f = 2 K_f = 2 (K - s I), s = sigma_y^2 + jitter.
+  // With C = alpha alpha^T - K^-1 (symmetric) and K_f = sigma_f^2 E (E: the kernel's exponentials):
+  //   d/dlog sigma_y = sigma_y^2 tr(C),  d/dlog sigma_f = tr(C K_f),  d/dlog lambda = tr(C (K_f .* D)) / (2 lambda^2).
+  double trace_inverse = 0.0;
+  double signal_sum = 0.0;
+  double length_sum = 0.0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    trace_inverse += inverse(j, j);
+    const double alpha_j = alpha(j);
+    signal_sum += 0.5 * (alpha_j * alpha_j - inverse(j, j)) * slot.kernel_exp(j, j);
+    const double* inverse_column = inverse.col(j).data();
+    const double* exps = slot.kernel_exp.col(j).data();
+    const double* distances = slot.distances.col(j).data();
+    const double* alphas = alpha.data();
+    double column_signal = 0.0;
+    double column_length = 0.0;
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      const double c = (alphas[i] * alpha_j - inverse_column[i]) * exps[i];
+      column_signal += c;
+      column_length += c * distances[i];
+    }
+    signal_sum += column_signal;
+    length_sum += column_length;
+  }
+  // Off-diagonal entries count twice (C and the kernel are symmetric), the diagonal's D is 0.
+  const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
   const double noise_variance = slot.theta.noise_std * slot.theta.noise_std;
-  const double diagonal = noise_variance + slot.jitter;
-  const double alpha_squared = alpha.squaredNorm();
+  const double length_squared = slot.theta.length_scale * slot.theta.length_scale;
   Eigen::Vector3d gradient;
-  gradient(0) = noise_variance * (alpha_squared - trace_inverse);
-  gradient(1) = (slot.data_fit - diagonal * alpha_squared) - (static_cast<double>(n) - diagonal * trace_inverse);
-  gradient(2) = 0.5 * (quadratic_length - trace_length);
+  gradient(0) = noise_variance * (alpha.squaredNorm() - trace_inverse);
+  gradient(1) = 2.0 * signal_variance * signal_sum;
+  gradient(2) = signal_variance * length_sum / length_squared;
   return gradient;
 }
 

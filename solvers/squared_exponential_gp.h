@@ -57,9 +57,25 @@ class SquaredExponentialGp {
   bool Fit(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances, const Eigen::Ref<const Eigen::VectorXd>& targets,
            const GpHyperparameters& theta);
 
+  /// The same fit as Fit, in O(n^2), for a data window that differs from the current fit's in one point:
+  /// `changed_point` < size() was replaced (a sliding window), or `changed_point` == size() was appended.
+  /// The caller guarantees that `squared_distances` equals the current fit's distances outside row and
+  /// column `changed_point` (only that row and column are read). The Cholesky factor is updated in place:
+  /// row `changed_point` by forward substitution, the block below it by one rank-1 update and one rank-1
+  /// downdate. Falls back to Fit (same result up to rounding) when the update does not apply: no current
+  /// fit, a checkpoint saved, other hyperparameters, a jittered fit, a downdate that loses positive
+  /// definiteness, or after `capacity()` consecutive updates (a fresh factorisation bounds the rounding
+  /// that updates accumulate). Returns and throws as Fit.
+  bool FitChangedPoint(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances,
+                       const Eigen::Ref<const Eigen::VectorXd>& targets, const GpHyperparameters& theta,
+                       Eigen::Index changed_point);
+
   /// Gradient of log p(y | X, theta) of the current fit with respect to
-  /// (log sigma_y, log sigma_f, log lambda), computed as 1/2 tr((alpha alpha^T - K^-1) dK/dphi).
-  /// Cost O(n^3 / 3). Throws std::logic_error if there is no successful fit (size() == 0).
+  /// (log sigma_y, log sigma_f, log lambda): 1/2 tr((alpha alpha^T - K^-1) dK/dphi) with
+  /// dK/dlog sigma_y = 2 sigma_y^2 I, dK/dlog sigma_f = 2 K_f and dK/dlog lambda = K_f .* D / lambda^2
+  /// (K_f = K - (sigma_y^2 + jitter) I), each trace summed directly over the entries of K^-1 (no
+  /// difference of nearly equal totals). K^-1 = L^-T L^-1 costs n^3 / 3 multiply-adds.
+  /// Throws std::logic_error if there is no successful fit (size() == 0).
   Eigen::Vector3d LogLikelihoodGradient();
 
   /// Posterior mean k_*^T alpha at a query point given its squared distances (size()) to the training
@@ -104,22 +120,24 @@ class SquaredExponentialGp {
   int capacity() const { return capacity_; }
   /// Number of fits since construction that needed diagonal jitter to succeed.
   std::int64_t jitter_recoveries() const { return jitter_recoveries_; }
+  /// Number of FitChangedPoint calls since construction that updated the factor in O(n^2).
+  std::int64_t factor_updates() const { return factor_updates_; }
 
  private:
   /// Everything a fit produces; two of them allow checkpointing without copies.
   struct FitSlot {
-    Eigen::MatrixXd factor;                   ///< Lower triangle: Cholesky factor L of K.
-    Eigen::MatrixXd length_scale_derivative;  ///< Lower triangle: dK/dlog(lambda) = K_f .* D / lambda^2.
-    Eigen::MatrixXd kernel_exp;               ///< Lower triangle: exp(exp_scale * distances).
-    Eigen::MatrixXd distances;                ///< Lower triangle: the D that kernel_exp was computed from.
-    int exp_size = 0;                         ///< kernel_exp and distances hold exp_size points.
-    double exp_scale = 0.0;                   ///< -1 / (2 lambda^2) of kernel_exp (NaN: none yet).
-    Eigen::VectorXd alpha;                    ///< K^-1 y.
+    Eigen::MatrixXd factor;      ///< Lower triangle: Cholesky factor L of K.
+    Eigen::MatrixXd kernel_exp;  ///< Lower triangle: exp(exp_scale * distances).
+    Eigen::MatrixXd distances;   ///< Lower triangle: the D that kernel_exp was computed from.
+    int exp_size = 0;            ///< kernel_exp and distances hold exp_size points.
+    double exp_scale = 0.0;      ///< -1 / (2 lambda^2) of kernel_exp (NaN: none yet).
+    Eigen::VectorXd alpha;       ///< K^-1 y.
     GpHyperparameters theta{1.0, 1.0, 1.0};
     int size = 0;
     double log_marginal_likelihood = 0.0;
-    double data_fit = 0.0;  ///< y^T alpha.
-    double jitter = 0.0;    ///< Jitter added to the diagonal.
+    double data_fit = 0.0;                ///< y^T alpha.
+    double jitter = 0.0;                  ///< Jitter added to the diagonal.
+    int updates_since_factorisation = 0;  ///< O(n^2) factor updates since the last full factorisation.
   };
 
   const FitSlot& Current() const { return slots_[current_]; }
@@ -130,17 +148,28 @@ class SquaredExponentialGp {
                                 FitSlot& slot);
   /// Writes K + jitter I (lower triangle, columns >= first) of the first n points into slot.factor.
   void FormKernel(Eigen::Index n, double jitter, Eigen::Index first, FitSlot& slot);
-  /// Writes dK/dlog(lambda) into row `first` (left of the diagonal) and the columns >= first.
-  void FormLengthScaleDerivative(Eigen::Index n, Eigen::Index first, FitSlot& slot);
+  /// Checks Fit's arguments (throws std::invalid_argument).
+  void CheckFitArguments(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances,
+                         const Eigen::Ref<const Eigen::VectorXd>& targets, const GpHyperparameters& theta) const;
+  /// Row `s` of L from row `s` of K (forward substitution with the leading s x s factor); returns the
+  /// remaining pivot K(s, s) - |L(s, 0:s)|^2 (not yet square-rooted).
+  double FactorRow(Eigen::Index s, FitSlot& slot);
+  /// Replaces point s of the slot's factor of n points (see FitChangedPoint). Returns false if the update
+  /// loses positive definiteness (the factor is then unspecified).
+  bool UpdateFactorForChangedPoint(Eigen::Index n, Eigen::Index s, FitSlot& slot);
+  /// alpha, y^T alpha and the log likelihood from the slot's factor; sets size on success.
+  bool FinishFit(const Eigen::Ref<const Eigen::VectorXd>& targets, double jitter, FitSlot& slot);
 
   int capacity_;
   std::array<FitSlot, 2> slots_;
   int current_ = 0;
   int checkpoint_ = -1;
-  Eigen::MatrixXd inverse_factor_;    ///< Scratch: L^-1 (lower triangle).
+  Eigen::MatrixXd inverse_;           ///< Scratch: L^-1, then K^-1 (lower triangles).
   Eigen::VectorXd scratch_;           ///< Scratch: L^-1 k_*, a row of L.
+  Eigen::VectorXd old_column_;        ///< Scratch of a factor update: the replaced column below the point.
   Eigen::VectorXi last_changed_row_;  ///< Scratch of RefreshKernelExp: per column, last row of K that changed.
   std::int64_t jitter_recoveries_ = 0;
+  std::int64_t factor_updates_ = 0;
 };
 
 }  // namespace idlearn

@@ -501,6 +501,46 @@ TEST(GaussianProcessErrorModelTest, SevenJointTickMatchesDenseReferenceWithRejec
   ExpectBlockMatchesReference(ArmParams(50, 2, 1.0), 120, 16);
 }
 
+GaussianProcessErrorModel::Params Amortised(GaussianProcessErrorModel::Params params, int period) {
+  params.hyperparameter_period_ticks = period;
+  return params;
+}
+
+TEST(GaussianProcessErrorModelTest, AmortisedModeMatchesDenseReference) {
+  // Joint j steps at the updates u with u mod k == j mod k; in between its fit is updated in O(N^2) for the
+  // slid window. Period 3 < 7 joints (several joints step per tick), period 10 > 7 (ticks without steps),
+  // and long enough (400 ticks at N = 20) for fits to chain past capacity() updates.
+  ExpectBlockMatchesReference(Amortised(ArmParams(50, 1, 1.0), 3), 200, 11);
+  ExpectBlockMatchesReference(Amortised(ArmParams(20, 2, 1.0), 10), 400, 13, /*expect_rejections=*/true);
+}
+
+TEST(GaussianProcessErrorModelTest, AmortisedModeStepsEachJointOncePerPeriod) {
+  const int period = 4, ticks = 121;
+  const ArmSignals x = MakeArmSignals(ticks, 17);
+  DiagramBuilder builder;
+  auto& source = builder.Add<ArmSource>("signals", x);
+  auto& gp = builder.Add<GaussianProcessErrorModel>("gp", ArmModel(), Amortised(ArmParams(20, 1, 1.0), period), kDt);
+  for (const char* port : {"q", "qdot", "qdd_desired", "qdd_actual", "tau"}) {
+    builder.Connect(source.output(port), gp.input(port));
+  }
+  const Diagram diagram = builder.Build();
+  std::unique_ptr<Context> context = diagram.CreateContext();
+  for (int k = 0; k < ticks; ++k) {
+    context->SetTick(k, k * kDt);
+    diagram.EvaluateOutputs(*context);
+    diagram.ApplyDiscreteUpdates(*context);
+  }
+  // The first tick stores its inputs, the second ingests a point (one in the window: no fit); every later
+  // tick is an update u = 0, 1, ..., and joint j steps at the u with u mod 4 == j mod 4.
+  const std::int64_t updates = ticks - 2;
+  std::int64_t steps = 0;
+  for (int j = 0; j < kArmJoints; ++j) {
+    for (std::int64_t u = 0; u < updates; ++u) steps += (u % period == j % period) ? 1 : 0;
+  }
+  EXPECT_EQ(gp.AcceptedUpdates(*context) + gp.RejectedUpdates(*context), steps);
+  EXPECT_LT(steps, updates * kArmJoints / 3);
+}
+
 TEST(GaussianProcessErrorModelTest, StateSetFromOutsideIsFollowedNotTheCachedWindow) {
   ExpectBlockMatchesReference(ArmParams(20, 1, 1.0), 120, 14, /*expect_rejections=*/false, /*restore_tick=*/80);
 }
@@ -518,6 +558,11 @@ TEST(GaussianProcessErrorModelTest, ConstructorErrorsNameTheParameterAndRange) {
   params.window_size = 1;
   params.min_points = 1;
   EXPECT_TRUE(Rejects(params, {"window_size", ">= 2"}));
+  for (int period : {0, GaussianProcessErrorModel::kMaxHyperparameterPeriodTicks + 1}) {
+    auto amortised = SmallWindow();
+    amortised.hyperparameter_period_ticks = period;
+    EXPECT_TRUE(Rejects(amortised, {"hyperparameter_period_ticks", "[1, 1000000]", std::to_string(period)}));
+  }
   params = SmallWindow();
   params.min_points = 9;
   EXPECT_TRUE(Rejects(params, {"min_points", "[2, window_size=8]"}));

@@ -23,7 +23,9 @@ namespace idlearn::testing {
 /// GaussianProcessErrorModel's tick written plainly, as Algorithm 1 and Section III-B read: the window in a
 /// deque (oldest first), every kernel matrix rebuilt from the raw inputs, one Eigen LLT per fit, the gradient
 /// from K^-1 = LLT.solve(I), a smoothed gradient step accepted only if it raises the likelihood; nothing
-/// reused between fits or ticks. It has no jitter fallback: a failed Cholesky factorization is counted in
+/// reused between fits or ticks. In the amortised mode (Params::hyperparameter_period_ticks = k > 1), joint j
+/// takes its step at the updates u with u mod k == j mod k and is refitted at its hyperparameters at the
+/// others. It has no jitter fallback: a failed Cholesky factorization is counted in
 /// failed_fits() (a failed fit at the start zeroes that joint's weights and counts as a rejected update; a
 /// failed refit between gradient steps keeps the last step's hyperparameters).
 class ReferenceGpErrorModel {
@@ -74,6 +76,19 @@ class ReferenceGpErrorModel {
     previous_tau_ = tau;
     has_previous_ = true;
     return output;
+  }
+  /// Starts from a full window (a benchmark's shortcut: filling N points tick by tick refits N times): the
+  /// window becomes `points` / `targets` (oldest first, at most window_size), one update fits it, and the
+  /// next Tick() forms its point from (q, qdot, tau) given here and its own qdd_actual.
+  void FillWindow(const std::vector<Eigen::VectorXd>& points, const std::vector<Eigen::VectorXd>& targets,
+                  const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, const Eigen::VectorXd& tau) {
+    inputs_.assign(points.begin(), points.end());
+    targets_.assign(targets.begin(), targets.end());
+    if (inputs_.size() >= 2) UpdateHyperparameters();
+    previous_q_ = q;
+    previous_qdot_ = qdot;
+    previous_tau_ = tau;
+    has_previous_ = true;
   }
   const GpHyperparameters& theta(int joint) const { return theta_[joint]; }
   std::int64_t accepted() const { return accepted_; }
@@ -131,9 +146,17 @@ class ReferenceGpErrorModel {
   void UpdateHyperparameters() {
     const auto& s = params_.hyperparameters;
     const int n = static_cast<int>(inputs_.size());
+    const std::int64_t update = updates_++;
+    const int period = params_.hyperparameter_period_ticks;
     for (int k = 0; k < static_cast<int>(theta_.size()); ++k) {
       Eigen::VectorXd y(n);
       for (int i = 0; i < n; ++i) y(i) = targets_[i](k);
+      if (update % period != k % period) {
+        const Fit refit = FitAt(y, theta_[k]);
+        if (!refit.ok) ++failed_fits_;
+        alpha_[k] = refit.ok ? refit.alpha : Eigen::VectorXd::Zero(n);
+        continue;
+      }
       const GpHyperparameters start = Clamp(theta_[k]);
       theta_[k] = start;
       const Fit at_start = FitAt(y, start);
@@ -184,6 +207,7 @@ class ReferenceGpErrorModel {
 
   std::shared_ptr<const InverseDynamicsModel> model_;
   GaussianProcessErrorModel::Params params_;
+  std::int64_t updates_ = 0;                   // updates that fitted the window
   std::shared_ptr<BlockWorkspace> workspace_;  // scratch of CalcTorque only: copies may share it
   std::deque<Eigen::VectorXd> inputs_, targets_;
   std::vector<GpHyperparameters> theta_;

@@ -196,6 +196,165 @@ TEST(SquaredExponentialGpTest, IncrementalFitsOfASlidingWindowMatchFreshFits) {
   EXPECT_EQ(gp.jitter_recoveries(), 0);
 }
 
+/// Expects `gp`'s current fit to equal a fit by a new object (no reuse) of the same data to `tolerance`.
+void ExpectEqualsFreshFit(SquaredExponentialGp& gp, const Eigen::MatrixXd& d, const Eigen::VectorXd& y,
+                          const GpHyperparameters& theta, double tolerance, int t) {
+  SquaredExponentialGp fresh(gp.capacity());
+  ASSERT_TRUE(fresh.Fit(d, y, theta));
+  ASSERT_EQ(gp.size(), fresh.size()) << "t = " << t;
+  EXPECT_LT(RelativeError(gp.alpha(), fresh.alpha()), tolerance) << "t = " << t;
+  EXPECT_NEAR(gp.log_marginal_likelihood(), fresh.log_marginal_likelihood(),
+              tolerance * std::abs(fresh.log_marginal_likelihood()))
+      << "t = " << t;
+  const Eigen::MatrixXd l = gp.cholesky_factor().triangularView<Eigen::Lower>();
+  const Eigen::MatrixXd l_fresh = fresh.cholesky_factor().triangularView<Eigen::Lower>();
+  EXPECT_LT(RelativeError(l, l_fresh), tolerance) << "t = " << t;
+  EXPECT_LT(RelativeError(gp.LogLikelihoodGradient(), fresh.LogLikelihoodGradient()), 100 * tolerance) << "t = " << t;
+}
+
+TEST(SquaredExponentialGpTest, ChangedPointUpdatesMatchFreshFitsOverLongChains) {
+  // A window fills (appended points) and then slides for 12 window lengths at fixed hyperparameters: every
+  // fit is an O(N^2) update of the last one, except the fresh factorisation after capacity() updates.
+  constexpr int kCapacity = 30, kDimension = 21, kTicks = 12 * kCapacity;
+  std::mt19937 rng(29);
+  const Eigen::MatrixXd stream = RandomInputs(kDimension, kTicks, rng, 0.6);
+  const Eigen::VectorXd stream_targets = SmoothTargets(stream, rng, 0.05);
+  Eigen::MatrixXd window(kDimension, kCapacity);
+  Eigen::VectorXd targets(kCapacity);
+  SquaredExponentialGp gp(kCapacity);
+  const GpHyperparameters theta{0.05, 1.0, 2.0};
+  int count = 0;
+  for (int t = 0; t < kTicks; ++t) {
+    const int slot = t % kCapacity;
+    window.col(slot) = stream.col(t);
+    targets(slot) = stream_targets(t);
+    count = std::min(count + 1, kCapacity);
+    Eigen::MatrixXd d(count, count);
+    SquaredExponentialGp::ComputeSquaredDistances(window.leftCols(count), d);
+    ASSERT_TRUE(gp.FitChangedPoint(d, targets.head(count), theta, slot)) << "t = " << t;
+    ExpectEqualsFreshFit(gp, d, targets.head(count), theta, 1e-10, t);
+  }
+  // All but the first fit (nothing to update) and one fresh factorisation per capacity() updates.
+  const std::int64_t fresh_factorisations = 1 + (kTicks - 1) / (kCapacity + 1);
+  EXPECT_EQ(gp.factor_updates(), kTicks - fresh_factorisations);
+  EXPECT_EQ(gp.jitter_recoveries(), 0);
+}
+
+TEST(SquaredExponentialGpTest, ChangedPointFallsBackToAFullFitWhereAnUpdateDoesNotApply) {
+  constexpr int kCapacity = 12;
+  std::mt19937 rng(31);
+  Eigen::MatrixXd x = RandomInputs(3, kCapacity, rng);
+  const Eigen::VectorXd y = SmoothTargets(x, rng, 0.05);
+  Eigen::MatrixXd d(kCapacity, kCapacity);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  SquaredExponentialGp gp(kCapacity);
+  GpHyperparameters theta{0.1, 1.0, 1.0};
+  ASSERT_TRUE(gp.FitChangedPoint(d, y, theta, 3));  // no fit yet
+  EXPECT_EQ(gp.factor_updates(), 0);
+  x.col(3) = RandomInputs(3, 1, rng);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  theta.length_scale = 1.3;  // other hyperparameters
+  ASSERT_TRUE(gp.FitChangedPoint(d, y, theta, 3));
+  EXPECT_EQ(gp.factor_updates(), 0);
+  ExpectEqualsFreshFit(gp, d, y, theta, 1e-12, 0);
+  x.col(5) = RandomInputs(3, 1, rng);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  gp.SaveCheckpoint();  // the fit goes to the other slot, which holds no fit of this window
+  ASSERT_TRUE(gp.FitChangedPoint(d, y, theta, 5));
+  EXPECT_EQ(gp.factor_updates(), 0);
+  ExpectEqualsFreshFit(gp, d, y, theta, 1e-12, 1);
+  gp.DiscardCheckpoint();
+  x.col(7) = RandomInputs(3, 1, rng);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  ASSERT_TRUE(gp.FitChangedPoint(d, y, theta, 7));  // now it applies
+  EXPECT_EQ(gp.factor_updates(), 1);
+  ExpectEqualsFreshFit(gp, d, y, theta, 1e-12, 2);
+}
+
+/// The gradient of log p(y | X, theta) with respect to the log-hyperparameters in long double (64-bit
+/// mantissa): K^-1 by Gauss-Jordan elimination with partial pivoting, traces summed entry by entry.
+Eigen::Vector3d LongDoubleGradient(const Eigen::MatrixXd& inputs, const Eigen::VectorXd& y,
+                                   const GpHyperparameters& theta) {
+  using Real = long double;
+  const int n = static_cast<int>(y.size());
+  const Real sy2 = static_cast<Real>(theta.noise_std) * theta.noise_std;
+  const Real sf2 = static_cast<Real>(theta.signal_std) * theta.signal_std;
+  const Real l2 = static_cast<Real>(theta.length_scale) * theta.length_scale;
+  std::vector<Real> e(n * n), dist(n * n), a(n * n), inv(n * n, 0.0L);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      Real sum = 0.0L;
+      for (int k = 0; k < inputs.rows(); ++k) {
+        const Real diff = static_cast<Real>(inputs(k, i)) - inputs(k, j);
+        sum += diff * diff;
+      }
+      dist[i * n + j] = sum;
+      e[i * n + j] = std::exp(-sum / (2.0L * l2));
+      a[i * n + j] = sf2 * e[i * n + j] + (i == j ? sy2 : 0.0L);
+    }
+    inv[i * n + i] = 1.0L;
+  }
+  for (int c = 0; c < n; ++c) {
+    int pivot = c;
+    for (int r = c + 1; r < n; ++r)
+      if (std::fabs(a[r * n + c]) > std::fabs(a[pivot * n + c])) pivot = r;
+    for (int k = 0; k < n; ++k) {
+      std::swap(a[c * n + k], a[pivot * n + k]);
+      std::swap(inv[c * n + k], inv[pivot * n + k]);
+    }
+    const Real scale = 1.0L / a[c * n + c];
+    for (int k = 0; k < n; ++k) {
+      a[c * n + k] *= scale;
+      inv[c * n + k] *= scale;
+    }
+    for (int r = 0; r < n; ++r) {
+      if (r == c) continue;
+      const Real f = a[r * n + c];
+      for (int k = 0; k < n; ++k) {
+        a[r * n + k] -= f * a[c * n + k];
+        inv[r * n + k] -= f * inv[c * n + k];
+      }
+    }
+  }
+  std::vector<Real> alpha(n, 0.0L);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) alpha[i] += inv[i * n + j] * y(j);
+  Real g0 = 0.0L, g1 = 0.0L, g2 = 0.0L;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const Real c = alpha[i] * alpha[j] - inv[i * n + j];
+      if (i == j) g0 += c * sy2;
+      g1 += c * sf2 * e[i * n + j];
+      g2 += 0.5L * c * sf2 * e[i * n + j] * dist[i * n + j] / l2;
+    }
+  }
+  return {static_cast<double>(g0), static_cast<double>(g1), static_cast<double>(g2)};
+}
+
+TEST(SquaredExponentialGpTest, GradientKeepsItsDigitsWhenTheSignalIsFarBelowTheNoise) {
+  // sigma_f^2 << sigma_y^2: the sigma_f term is a sum of small entries, not a difference of nearly equal
+  // totals (which lost 3.4% at (1e3, 1e-4)). Checked against the long double reference, with the other
+  // hyperparameter corners of the default bounds.
+  std::mt19937 rng(37);
+  const int n = 30;
+  const Eigen::MatrixXd x = RandomInputs(6, n, rng, 0.7);
+  const Eigen::VectorXd y = SmoothTargets(x, rng, 0.1);
+  Eigen::MatrixXd d(n, n);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  SquaredExponentialGp gp(n);
+  for (const GpHyperparameters theta : {GpHyperparameters{1e3, 1e-4, 1.0}, GpHyperparameters{10.0, 1e-3, 0.5},
+                                        GpHyperparameters{1e-2, 1.0, 0.8}, GpHyperparameters{1.0, 1e3, 2.0}}) {
+    ASSERT_TRUE(gp.Fit(d, y, theta));
+    const Eigen::Vector3d gradient = gp.LogLikelihoodGradient();
+    const Eigen::Vector3d reference = LongDoubleGradient(x, y, theta);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(gradient(c), reference(c), 1e-6 * std::abs(reference(c)) + 1e-300)
+          << "component " << c << " at theta = (" << theta.noise_std << ", " << theta.signal_std << ", "
+          << theta.length_scale << ")";
+    }
+  }
+}
+
 TEST(SquaredExponentialGpTest, LogMarginalLikelihoodMatchesDenseComputation) {
   std::mt19937 rng(2);
   const int n = 30;
