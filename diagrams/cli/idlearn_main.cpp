@@ -16,6 +16,7 @@
 
 #include "diagrams/cli/dynamics_command.h"
 #include "diagrams/cli/embedded_scenarios.h"
+#include "diagrams/cli/merge_command.h"
 #include "diagrams/cli/scenario_document.h"
 #include "diagrams/cli/scenario_kind.h"
 #include "diagrams/config_error.h"
@@ -80,10 +81,17 @@ int main(int argc, char** argv) {
   run->add_option("--set", overrides,
                   "Override a key, key=value in YAML syntax (repeatable), e.g. "
                   "--set gp.window_size=100 --set sweep.seed=[1,2]");
-  run->add_option("--out", options.out_dir, "Output directory (default: out/<scenario name>)");
+  run->add_option(
+      "--out", options.out_dir,
+      "Output directory (default: out/<scenario name>; with --shard K/N: out/<scenario name>/shard-K-of-N)");
   run->add_option("--threads", options.threads, "Worker threads (default: the file's `threads`, else all cores)")
       ->check(CLI::Range(0, 256));
   run->add_flag("--quiet", options.quiet, "No progress line");
+  std::string shard;
+  run->add_option("--shard", shard,
+                  "Run only shard K of N of the sweep (K in [1, N], N at most the number of runs): the runs i with "
+                  "i mod N = K - 1, keeping their sweep indices; default output directory "
+                  "out/<scenario name>/shard-K-of-N. Combine the N folders with `idlearn merge`");
   run->footer("Configuration keys (nested YAML maps, or dotted for --set):\n" + DescribeAllKeys());
 
   std::string fit_config = "kuka_fit";
@@ -98,6 +106,8 @@ int main(int argc, char** argv) {
   fit_rbd->add_option("--set", fit_overrides, "Override a key, key=value in YAML syntax (repeatable)");
   fit_rbd->add_option("--out", fit_options.out_dir, "Output directory (default: out/<scenario name>)");
 
+  MergeRequest merge_request;
+  CLI::App* merge = AddMergeCommand(app, merge_request);
   CLI::App* list = app.add_subcommand("list", "Name the provided scenarios");
   std::string dot_config = kDefaultScenario;
   std::vector<std::string> dot_overrides;
@@ -115,6 +125,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) {
+      if (!shard.empty()) options.shard = SweepShard::Parse(shard);
       std::string source;
       const ScenarioDocument document = LoadDocument(config, overrides, source);
       return ScenarioKindOf(document, source).run(document, source, options);
@@ -129,6 +140,7 @@ int main(int argc, char** argv) {
       }
       return kind.run(document, source, fit_options);
     }
+    if (*merge) return RunMergeCommand(merge_request, std::cout);
     if (*list) {
       for (const EmbeddedScenario& s : EmbeddedScenarios()) {
         std::string first_comment;

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "diagrams/cli/merged_sweep.h"
 #include "diagrams/cli/sweep_command.h"
 #include "diagrams/kuka/kuka_config_schema.h"
 #include "diagrams/kuka/kuka_scenario.h"
@@ -29,15 +30,16 @@ KukaScenarioFile LoadKukaScenarioFile(const ScenarioDocument& document, const st
 
 int RunKukaDocument(const ScenarioDocument& document, const std::string& source, const RunOptions& options) {
   const KukaScenarioFile file = LoadKukaScenarioFile(document, source);
-  const std::string out_dir = options.out_dir.empty() ? "out/" + file.name : options.out_dir;
+  const std::string out_dir = OutputFolder(file.name, options);
   const SweepResults<KukaRunResult> results = RunScenarioSweep<KukaRunResult>(
       KukaConfigSchema(), file, options, [](const KukaConfig& config) { return KukaScenario(config).Run(); });
   std::vector<std::pair<std::string, std::string>> outputs;
   for (std::size_t i = 0; i < results.runs.size(); ++i) {
-    if (results.runs[i].config.log_csv) outputs.emplace_back(RunFileName(i, results.runs[i]), results.runs[i].csv_log);
+    const auto& r = results.runs[i];
+    if (r.config.log_csv) outputs.emplace_back(RunFileName(results.run_indices[i], r), r.csv_log);
   }
   const std::string table = KukaTableMarkdown(file, results.runs);
-  outputs.emplace_back("summary.json", KukaSummaryJson(file, results.runs, results.wall_seconds));
+  outputs.emplace_back("summary.json", KukaSummaryJson(file, results));
   outputs.emplace_back("table.md", table);
   WriteOutputs(out_dir, outputs);
   std::cout << table << "\n"
@@ -48,6 +50,13 @@ int RunKukaDocument(const ScenarioDocument& document, const std::string& source,
 std::string KukaDocumentDot(const ScenarioDocument& document, const std::string& source) {
   const KukaScenarioFile file = LoadKukaScenarioFile(document, source);
   return KukaScenario(ExpandSweep(KukaConfigSchema(), file).front()).diagram().ToDot();
+}
+
+MergedReport MergeKukaShards(const MergedSweep& sweep) {
+  const KukaScenarioFile file = RebuildScenarioFile(KukaConfigSchema(), sweep);
+  const SweepResults<KukaRunResult> results =
+      RebuildSweepResults<KukaRunResult>(ExpandSweep(KukaConfigSchema(), file), sweep, &KukaRunFromRecord);
+  return {KukaSummaryJson(file, results), KukaTableMarkdown(file, results.runs)};
 }
 
 std::string DescribeKukaKeys() { return KukaConfigSchema().Describe(KukaConfig()); }

@@ -32,6 +32,10 @@ KukaFitScenarioFile LoadKukaFitScenarioFile(const ScenarioDocument& document, co
 
 int RunKukaFitDocument(const ScenarioDocument& document, const std::string& source, const RunOptions& options) {
   const KukaFitScenarioFile file = LoadKukaFitScenarioFile(document, source);
+  if (options.shard) {
+    throw ConfigError("--shard " + options.shard->ToString() + ": " + source +
+                      " is a kuka_fit scenario, one experiment and one fit; only sweeps (planar, kuka) are sharded");
+  }
   const std::string out_dir = options.out_dir.empty() ? "out/" + file.name : options.out_dir;
   std::cerr << fmt::format("idlearn: scenario '{}': excitation {} s, then the rigid-body fit\n", file.name,
                            file.base.duration_sec);

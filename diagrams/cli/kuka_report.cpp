@@ -10,6 +10,8 @@
 #include <tuple>
 
 #include "diagrams/cli/report_cells.h"
+#include "diagrams/cli/run_record_reader.h"
+#include "diagrams/cli/sweep_summary.h"
 #include "diagrams/kuka/kuka_config_schema.h"
 
 namespace idlearn {
@@ -80,20 +82,22 @@ nlohmann::ordered_json PerJoint(const Eigen::VectorXd& values) {
 
 }  // namespace
 
-std::string KukaSummaryJson(const KukaScenarioFile& file, const std::vector<KukaRunResult>& results,
-                            double total_wall_seconds) {
+std::string KukaSummaryJson(const KukaScenarioFile& file, const SweepResults<KukaRunResult>& results) {
   nlohmann::ordered_json root;
   root["scenario"] = file.name;
-  root["wall_seconds"] = total_wall_seconds;
+  AddScenarioKind(root, "kuka");
+  root["wall_seconds"] = results.wall_seconds;
   nlohmann::ordered_json config;
   for (const auto& [key, value] : KukaConfigSchema().Flatten(file.base)) config[key] = value;
   root["config"] = config;
   nlohmann::ordered_json swept = nlohmann::ordered_json::array();
   for (const SweepAxis& axis : file.sweep) swept.push_back(axis.key);
   root["swept_keys"] = swept;
+  AddSweepSection(root, file.sweep, results);
   nlohmann::ordered_json runs = nlohmann::ordered_json::array();
-  for (const KukaRunResult& r : results) {
-    nlohmann::ordered_json run;
+  for (std::size_t i = 0; i < results.runs.size(); ++i) {
+    const KukaRunResult& r = results.runs[i];
+    nlohmann::ordered_json run = RunRecord(results.run_indices.at(i));
     const auto values = KukaConfigSchema().Flatten(r.config);
     for (const SweepAxis& axis : file.sweep) {
       for (const auto& [key, value] : values) {
@@ -125,6 +129,31 @@ std::string KukaSummaryJson(const KukaScenarioFile& file, const std::vector<Kuka
   }
   root["runs"] = runs;
   return root.dump(2) + "\n";
+}
+
+KukaRunResult KukaRunFromRecord(const nlohmann::ordered_json& record, const KukaConfig& config,
+                                const std::string& where) {
+  const RunRecordReader run(record, where);
+  KukaRunResult r;
+  r.config = config;
+  r.tracking_error_acceleration = run.Real("tracking_error_acceleration");
+  r.tracking_error_acceleration_per_joint = run.Vector("tracking_error_acceleration_per_joint");
+  r.tracking_error_acceleration_measured = run.Real("tracking_error_acceleration_measured");
+  r.tracking_error_position = run.Real("tracking_error_position");
+  r.mean_abs_offset = run.Real("mean_abs_offset");
+  r.mean_abs_offset_per_joint = run.Vector("mean_abs_offset_per_joint");
+  r.mean_abs_gp_feedforward = run.Real("mean_abs_gp_feedforward");
+  r.mean_abs_gp_feedforward_per_joint = run.Vector("mean_abs_gp_feedforward_per_joint");
+  r.max_abs_torque = run.Real("max_abs_torque");
+  r.policy_switches = run.Integer("policy_switches");
+  r.timeouts = run.Integer("timeouts");
+  r.joint_limit_violations = run.Integer("joint_limit_violations");
+  r.rejected_samples = run.Integer("rejected_samples");
+  r.accepted_hyperparameter_updates = run.Integer("accepted_hyperparameter_updates");
+  r.rejected_hyperparameter_updates = run.Integer("rejected_hyperparameter_updates");
+  r.real_time_factor = run.Real("real_time_factor");
+  run.ReadTiming(r);
+  return r;
 }
 
 std::string KukaTableMarkdown(const KukaScenarioFile& file, const std::vector<KukaRunResult>& results) {

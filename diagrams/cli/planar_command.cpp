@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "diagrams/cli/merged_sweep.h"
 #include "diagrams/cli/sweep_command.h"
 #include "diagrams/planar/planar_config_schema.h"
 #include "diagrams/planar/planar_scenario.h"
@@ -29,15 +30,16 @@ PlanarScenarioFile LoadPlanarScenarioFile(const ScenarioDocument& document, cons
 
 int RunPlanarDocument(const ScenarioDocument& document, const std::string& source, const RunOptions& options) {
   const PlanarScenarioFile file = LoadPlanarScenarioFile(document, source);
-  const std::string out_dir = options.out_dir.empty() ? "out/" + file.name : options.out_dir;
+  const std::string out_dir = OutputFolder(file.name, options);
   const SweepResults<PlanarRunResult> results = RunScenarioSweep<PlanarRunResult>(
       PlanarConfigSchema(), file, options, [](const PlanarConfig& config) { return PlanarScenario(config).Run(); });
   std::vector<std::pair<std::string, std::string>> outputs;
   for (std::size_t i = 0; i < results.runs.size(); ++i) {
-    if (results.runs[i].config.log_csv) outputs.emplace_back(RunFileName(i, results.runs[i]), results.runs[i].csv_log);
+    const auto& r = results.runs[i];
+    if (r.config.log_csv) outputs.emplace_back(RunFileName(results.run_indices[i], r), r.csv_log);
   }
   const std::string table = TableMarkdown(file, results.runs);
-  outputs.emplace_back("summary.json", SummaryJson(file, results.runs, results.wall_seconds));
+  outputs.emplace_back("summary.json", SummaryJson(file, results));
   outputs.emplace_back("table.md", table);
   WriteOutputs(out_dir, outputs);
   std::cout << table << "\n"
@@ -48,6 +50,13 @@ int RunPlanarDocument(const ScenarioDocument& document, const std::string& sourc
 std::string PlanarDocumentDot(const ScenarioDocument& document, const std::string& source) {
   const PlanarScenarioFile file = LoadPlanarScenarioFile(document, source);
   return PlanarScenario(ExpandSweep(PlanarConfigSchema(), file).front()).diagram().ToDot();
+}
+
+MergedReport MergePlanarShards(const MergedSweep& sweep) {
+  const PlanarScenarioFile file = RebuildScenarioFile(PlanarConfigSchema(), sweep);
+  const SweepResults<PlanarRunResult> results =
+      RebuildSweepResults<PlanarRunResult>(ExpandSweep(PlanarConfigSchema(), file), sweep, &PlanarRunFromRecord);
+  return {SummaryJson(file, results), TableMarkdown(file, results.runs)};
 }
 
 std::string DescribePlanarKeys() { return PlanarConfigSchema().Describe(PlanarConfig()); }

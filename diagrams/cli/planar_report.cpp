@@ -10,6 +10,8 @@
 #include <stdexcept>
 
 #include "diagrams/cli/report_cells.h"
+#include "diagrams/cli/run_record_reader.h"
+#include "diagrams/cli/sweep_summary.h"
 #include "diagrams/planar/planar_config_schema.h"
 
 namespace idlearn {
@@ -21,17 +23,19 @@ const std::map<double, std::pair<double, double>> kPaperTableOne = {
 
 }  // namespace
 
-std::string SummaryJson(const PlanarScenarioFile& file, const std::vector<PlanarRunResult>& results,
-                        double total_wall_seconds) {
+std::string SummaryJson(const PlanarScenarioFile& file, const SweepResults<PlanarRunResult>& results) {
   nlohmann::ordered_json root;
   root["scenario"] = file.name;
-  root["wall_seconds"] = total_wall_seconds;
+  AddScenarioKind(root, "planar");
+  root["wall_seconds"] = results.wall_seconds;
   nlohmann::ordered_json config;
   for (const auto& [key, value] : PlanarConfigSchema().Flatten(file.base)) config[key] = value;
   root["config"] = config;
+  AddSweepSection(root, file.sweep, results);
   nlohmann::ordered_json runs = nlohmann::ordered_json::array();
-  for (const PlanarRunResult& r : results) {
-    nlohmann::ordered_json run;
+  for (std::size_t i = 0; i < results.runs.size(); ++i) {
+    const PlanarRunResult& r = results.runs[i];
+    nlohmann::ordered_json run = RunRecord(results.run_indices.at(i));
     run["variant"] = VariantName(r.config.variant);
     run["learning_rate"] = r.config.learning_rate;
     run["noise_std"] = r.config.noise_std;
@@ -51,6 +55,25 @@ std::string SummaryJson(const PlanarScenarioFile& file, const std::vector<Planar
   }
   root["runs"] = runs;
   return root.dump(2) + "\n";
+}
+
+PlanarRunResult PlanarRunFromRecord(const nlohmann::ordered_json& record, const PlanarConfig& config,
+                                    const std::string& where) {
+  const RunRecordReader run(record, where);
+  PlanarRunResult r;
+  r.config = config;
+  r.tracking_error_position = run.Real("tracking_error_position");
+  r.tracking_error_acceleration = run.Real("tracking_error_acceleration");
+  r.max_abs_position_error = run.Real("max_abs_position_error");
+  r.mean_abs_offset = run.Real("mean_abs_offset");
+  r.mean_abs_gp_feedforward = run.Real("mean_abs_gp_feedforward");
+  r.rejected_samples = run.Integer("rejected_samples");
+  r.jitter_recoveries = run.Integer("jitter_recoveries");
+  r.accepted_hyperparameter_updates = run.Integer("accepted_hyperparameter_updates");
+  r.rejected_hyperparameter_updates = run.Integer("rejected_hyperparameter_updates");
+  r.integrator_steps = run.Integer("integrator_steps");
+  run.ReadTiming(r);
+  return r;
 }
 
 std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<PlanarRunResult>& results) {

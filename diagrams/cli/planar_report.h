@@ -2,10 +2,12 @@
 /// @file
 /// summary.json and table.md of a sweep of the planar study.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "diagrams/cli/scenario_file.h"
+#include "diagrams/cli/sweep_results.h"
 #include "diagrams/planar/planar_config.h"
 #include "diagrams/planar/planar_run_result.h"
 
@@ -13,9 +15,15 @@ namespace idlearn {
 
 using PlanarScenarioFile = ScenarioFile<PlanarConfig>;
 
-/// `{"scenario": ..., "wall_seconds": ..., "config": {...}, "runs": [ {...}, ... ]}`, one record per run.
-std::string SummaryJson(const PlanarScenarioFile& file, const std::vector<PlanarRunResult>& results,
-                        double total_wall_seconds);
+/// `{"scenario", "kind", "wall_seconds", "config", "sweep", ["shard",] "runs": [...]}` (see sweep_summary.h):
+/// one record per run, each starting with its index in the full sweep ("run").
+std::string SummaryJson(const PlanarScenarioFile& file, const SweepResults<PlanarRunResult>& results);
+
+/// The result a run record of SummaryJson() describes, for the run of configuration `config` (the
+/// record's metrics; no CSV log). Throws ConfigError naming `where` and the field for a missing or
+/// mistyped field.
+PlanarRunResult PlanarRunFromRecord(const nlohmann::ordered_json& record, const PlanarConfig& config,
+                                    const std::string& where);
 
 /// Markdown: Table I (tracking error per noise level, averaged over learning rates and seeds, CONST vs
 /// GP+CONST, with the paper's values), the Fig. 2 data (per learning rate, averaged over noise <= 1e-3)

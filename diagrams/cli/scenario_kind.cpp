@@ -2,6 +2,7 @@
 
 #include "diagrams/cli/kuka_command.h"
 #include "diagrams/cli/kuka_fit_command.h"
+#include "diagrams/cli/merged_sweep.h"
 #include "diagrams/cli/planar_command.h"
 #include "diagrams/config_error.h"
 
@@ -9,9 +10,9 @@ namespace idlearn {
 
 const std::vector<ScenarioKind>& ScenarioKinds() {
   static const std::vector<ScenarioKind> kinds = {
-      {"planar", &DescribePlanarKeys, &RunPlanarDocument, &PlanarDocumentDot},
-      {"kuka", &DescribeKukaKeys, &RunKukaDocument, &KukaDocumentDot},
-      {"kuka_fit", &DescribeKukaFitKeys, &RunKukaFitDocument, &KukaFitDocumentDot},
+      {"planar", &DescribePlanarKeys, &RunPlanarDocument, &PlanarDocumentDot, &MergePlanarShards},
+      {"kuka", &DescribeKukaKeys, &RunKukaDocument, &KukaDocumentDot, &MergeKukaShards},
+      {"kuka_fit", &DescribeKukaFitKeys, &RunKukaFitDocument, &KukaFitDocumentDot, nullptr},
   };
   return kinds;
 }

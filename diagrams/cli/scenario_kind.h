@@ -2,10 +2,12 @@
 /// @file
 /// The scenario kinds the command-line application can run, each behind the same three entry points.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "diagrams/cli/scenario_document.h"
+#include "diagrams/cli/sweep_shard.h"
 
 namespace idlearn {
 
@@ -14,7 +16,12 @@ struct RunOptions {
   std::string out_dir;  ///< output folder; empty = out/<scenario name>
   int threads = 0;      ///< worker threads; 0 = the file's `threads`, else all cores
   bool quiet = false;   ///< no progress report
+  /// run only this shard of the sweep (`--shard K/N`); default folder out/<scenario name>/shard-K-of-N
+  std::optional<SweepShard> shard;
 };
+
+struct MergedSweep;
+struct MergedReport;
 
 /// One provided scenario kind (the value of a scenario file's `scenario` key). A new kind adds its files
 /// and one entry in ScenarioKinds().
@@ -28,6 +35,10 @@ struct ScenarioKind {
   int (*run)(const ScenarioDocument& document, const std::string& source, const RunOptions& options);
   /// Graphviz text of the diagram of the first run of the document's sweep.
   std::string (*dot)(const ScenarioDocument& document, const std::string& source);
+  /// summary.json and table.md of the whole sweep whose shards `idlearn merge` collected (see
+  /// merged_sweep.h); nullptr for a kind without sweeps. Throws ConfigError for a sweep the kind's schema
+  /// rejects.
+  MergedReport (*merge)(const MergedSweep& sweep);
 };
 
 /// Every kind, the default ("planar") first.

@@ -21,18 +21,11 @@
 #include "diagrams/cli/progress_line.h"
 #include "diagrams/cli/scenario_file.h"
 #include "diagrams/cli/scenario_kind.h"
+#include "diagrams/cli/sweep_results.h"
 #include "diagrams/cli/sweep_runner.h"
 #include "solvers/percentiles.h"
 
 namespace idlearn {
-
-/// The results of a sweep and its wall time [s].
-template <class Result>
-struct SweepResults {
-  std::vector<Result> runs;
-  double wall_seconds = 0.0;
-  int workers = 1;
-};
 
 /// "learning_rate=100, seed=2": the swept keys' values of `config` (empty for a single run).
 template <class Config>
@@ -46,19 +39,40 @@ std::string SweptValues(const ConfigSchema<Config>& schema, const ScenarioFile<C
   return text;
 }
 
-/// Runs every configuration of `file`'s sweep with `run` (Config -> Result) on the threads `options` and the
-/// file ask for, reporting progress on stderr (unless quiet). A run that throws stops the sweep; its error is
-/// rethrown as std::runtime_error naming the run's swept values.
+/// The output folder of a run of scenario `name`: `options.out_dir` if given, else out/<name>, or
+/// out/<name>/shard-K-of-N for a shard.
+inline std::string OutputFolder(const std::string& name, const RunOptions& options) {
+  if (!options.out_dir.empty()) return options.out_dir;
+  return options.shard ? "out/" + name + "/" + options.shard->FolderName() : "out/" + name;
+}
+
+/// Runs every configuration of `file`'s sweep (or, with `options.shard`, the shard's runs of it) with `run`
+/// (Config -> Result) on the threads `options` and the file ask for, reporting progress on stderr (unless
+/// quiet). Throws ConfigError naming `--shard` before running anything if the shard's N exceeds the number
+/// of runs. A run that throws stops the sweep; its error is rethrown as std::runtime_error naming the run's
+/// swept values.
 template <class Result, class Config, class Run>
 SweepResults<Result> RunScenarioSweep(const ConfigSchema<Config>& schema, const ScenarioFile<Config>& file,
                                       const RunOptions& options, Run run) {
-  const std::vector<Config> configs = ExpandSweep(schema, file);
-  const int threads = options.threads > 0 ? options.threads : file.threads;
+  const std::vector<Config> all_configs = ExpandSweep(schema, file);
   SweepResults<Result> results;
+  results.sweep_runs = all_configs.size();
+  results.shard = options.shard;
+  std::vector<Config> configs;
+  if (options.shard) {
+    results.run_indices = options.shard->Runs(all_configs.size());
+    for (const std::size_t i : results.run_indices) configs.push_back(all_configs[i]);
+  } else {
+    for (std::size_t i = 0; i < all_configs.size(); ++i) results.run_indices.push_back(i);
+    configs = all_configs;
+  }
+  const int threads = options.threads > 0 ? options.threads : file.threads;
   results.workers = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   results.workers = std::max(1, std::min<int>(results.workers, static_cast<int>(configs.size())));
-  std::cerr << fmt::format("idlearn: scenario '{}': {} run(s) on {} thread(s)\n", file.name, configs.size(),
-                           results.workers);
+  const std::string shard =
+      options.shard ? fmt::format("shard {}: {} of {} ", options.shard->ToString(), configs.size(), all_configs.size())
+                    : fmt::format("{} ", configs.size());
+  std::cerr << fmt::format("idlearn: scenario '{}': {}run(s) on {} thread(s)\n", file.name, shard, results.workers);
   ProgressLine progress(stderr, ProgressLine::IsTerminal(stderr));
   const auto start = std::chrono::steady_clock::now();
   const auto named_run = [&](const Config& config) {
@@ -98,14 +112,15 @@ std::string TimingReport(const SweepResults<Result>& results) {
   }
   const SampleSummary wall = SummarizeSamples(run_wall);
   return fmt::format(
-      "## Timing ({} runs, {} worker threads, {} hardware threads)\n\n"
+      "## Timing ({} runs{}, {} worker threads, {} hardware threads)\n\n"
       "- sweep wall time: {:.3f} s\n"
       "- per run wall time: median {:.4f} s, p95 {:.4f} s, max {:.4f} s\n"
       "- per control tick (Simulator::Step, controller + plant integration): median of run medians {:.1f} us, "
       "median of run p99s {:.1f} us, max {:.1f} us\n"
       "- rejected (non-finite) samples: {}\n",
-      results.runs.size(), results.workers, std::thread::hardware_concurrency(), results.wall_seconds, wall.median,
-      wall.p95, wall.max, SummarizeSamples(tick_median).median, SummarizeSamples(tick_p99).median, tick_max, rejected);
+      results.runs.size(), results.shard ? " of shard " + results.shard->ToString() : "", results.workers,
+      std::thread::hardware_concurrency(), results.wall_seconds, wall.median, wall.p95, wall.max,
+      SummarizeSamples(tick_median).median, SummarizeSamples(tick_p99).median, tick_max, rejected);
 }
 
 }  // namespace idlearn

@@ -135,7 +135,7 @@ TEST(ResultsReportTest, SummaryJsonHasOneRecordPerRunWithItsValues) {
     r.ticks = 500;
     results.push_back(r);
   }
-  const std::string text = SummaryJson(file, results, 12.5);
+  const std::string text = SummaryJson(file, WholeSweep(results, 12.5));
   nlohmann::json root;
   ASSERT_NO_THROW(root = nlohmann::json::parse(text)) << text;
   EXPECT_EQ(root.at("scenario"), "report_test");
@@ -176,13 +176,13 @@ TEST(ResultsReportTest, SummaryJsonHasOneRecordPerRunWithItsValues) {
 TEST(ResultsReportTest, SummaryJsonOfNoRunsAndOfNonFiniteMetricsStillParses) {
   PlanarScenarioFile file;
   nlohmann::json root;
-  ASSERT_NO_THROW(root = nlohmann::json::parse(SummaryJson(file, {}, 0.0)));
+  ASSERT_NO_THROW(root = nlohmann::json::parse(SummaryJson(file, WholeSweep(std::vector<PlanarRunResult>{}, 0.0))));
   EXPECT_TRUE(root.at("runs").is_array());
   EXPECT_TRUE(root.at("runs").empty());
   PlanarRunResult diverged;
   diverged.tracking_error_position = std::numeric_limits<double>::quiet_NaN();
   diverged.max_abs_position_error = std::numeric_limits<double>::infinity();
-  const std::string text = SummaryJson(file, {diverged}, 1.0);
+  const std::string text = SummaryJson(file, WholeSweep(std::vector<PlanarRunResult>{diverged}, 1.0));
   ASSERT_NO_THROW(root = nlohmann::json::parse(text)) << text;
   EXPECT_EQ(root.at("runs").size(), 1u);
 }
