@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "blocks/framework/context.h"
+#include "blocks/framework/worker_pool.h"
 #include "solvers/squared_exponential_gp.h"
 
 namespace idlearn {
@@ -24,7 +25,9 @@ struct GpWorkspace final : BlockWorkspace {
         query(input_dim),
         point(input_dim),
         target(num_joints),
-        model_torque(num_joints) {
+        model_torque(num_joints),
+        step_outcome(num_joints, 0),
+        jitter_recoveries(num_joints, 0) {
     for (int j = 0; j < num_joints; ++j) gps.emplace_back(capacity);
   }
   std::vector<SquaredExponentialGp> gps;
@@ -37,7 +40,10 @@ struct GpWorkspace final : BlockWorkspace {
   Eigen::VectorXd point;
   Eigen::VectorXd target;
   Eigen::VectorXd model_torque;
+  std::vector<int> step_outcome;                // per joint at this update: 0 no step, 1 accepted, -1 rejected
+  std::vector<std::int64_t> jitter_recoveries;  // per joint at this update
   std::unique_ptr<BlockWorkspace> model;
+  std::unique_ptr<WorkerPool> pool;  // null: the joints are fitted on the calling thread
 };
 
 void Require(bool ok, const std::string& message) {
@@ -90,6 +96,9 @@ GaussianProcessErrorModel::GaussianProcessErrorModel(std::shared_ptr<const Inver
       params_.hyperparameter_period_ticks >= 1 && params_.hyperparameter_period_ticks <= kMaxHyperparameterPeriodTicks,
       "hyperparameter_period_ticks must be in [1, " + std::to_string(kMaxHyperparameterPeriodTicks) + "], got " +
           std::to_string(params_.hyperparameter_period_ticks));
+  Require(params_.worker_threads >= 1 && params_.worker_threads <= WorkerPool::kMaxThreads,
+          "worker_threads must be in [1, " + std::to_string(WorkerPool::kMaxThreads) + "], got " +
+              std::to_string(params_.worker_threads));
   const auto& lo = params_.hyperparameters.lower;
   const auto& hi = params_.hyperparameters.upper;
   const auto& th = params_.initial;
@@ -131,6 +140,7 @@ GaussianProcessErrorModel::GaussianProcessErrorModel(std::shared_ptr<const Inver
 std::unique_ptr<BlockWorkspace> GaussianProcessErrorModel::MakeWorkspace() const {
   auto workspace = std::make_unique<GpWorkspace>(params_.window_size, num_joints_, input_dim_);
   workspace->model = model_->MakeWorkspace();
+  if (params_.worker_threads > 1) workspace->pool = std::make_unique<WorkerPool>(params_.worker_threads);
   return workspace;
 }
 
@@ -211,26 +221,36 @@ void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValu
     fit_updates += 1.0;
     VectorView theta = next.get(theta_);
     Eigen::Map<Eigen::MatrixXd> alpha(next.get(alpha_).data(), n, j);
-    for (int k = 0; k < j; ++k) {
+    // One joint's fit; joints touch disjoint state (their theta, alpha column and GP) and only read the
+    // shared window, so they may run on several threads.
+    const auto fit_joint = [&](int k) {
       GpHyperparameters smoothed{theta[3 * k], theta[3 * k + 1], theta[3 * k + 2]};
       SquaredExponentialGp& gp = ws.gps[k];
       const std::int64_t jitter_before = gp.jitter_recoveries();
       const auto window_targets = targets.col(k).head(count);
+      ws.step_outcome[k] = 0;
       if (TakesHyperparameterStep(update, k)) {
         const HyperparameterUpdateResult result = UpdateSmoothedHyperparameters(
             distances, window_targets, params_.hyperparameters, &smoothed, &gp, changed_point);
-        if (params_.hyperparameters.gradient_steps > 0) {
-          next.get(result.accepted ? accepted_updates_ : rejected_updates_)[0] += 1.0;
-        }
+        if (params_.hyperparameters.gradient_steps > 0) ws.step_outcome[k] = result.accepted ? 1 : -1;
       } else if (changed_point >= 0) {
         gp.FitChangedPoint(distances, window_targets, smoothed, changed_point);
       } else {
         gp.Fit(distances, window_targets, smoothed);
       }
-      next.get(jitter_recoveries_)[0] += static_cast<double>(gp.jitter_recoveries() - jitter_before);
+      ws.jitter_recoveries[k] = gp.jitter_recoveries() - jitter_before;
       theta.segment<3>(3 * k) << smoothed.noise_std, smoothed.signal_std, smoothed.length_scale;
       alpha.col(k).setZero();
       if (gp.size() == count) alpha.col(k).head(count) = gp.alpha();
+    };
+    if (ws.pool) {
+      ws.pool->ParallelFor(j, fit_joint);
+    } else {
+      for (int k = 0; k < j; ++k) fit_joint(k);
+    }
+    for (int k = 0; k < j; ++k) {
+      next.get(jitter_recoveries_)[0] += static_cast<double>(ws.jitter_recoveries[k]);
+      if (ws.step_outcome[k] != 0) next.get(ws.step_outcome[k] > 0 ? accepted_updates_ : rejected_updates_)[0] += 1.0;
     }
   }
 

@@ -51,6 +51,10 @@ class GaussianProcessErrorModel final : public Block {
     /// updates u with u mod k == j mod k (spread over the ticks), and at the others its fit is updated for
     /// the slid window at fixed hyperparameters in O(N^2).
     int hyperparameter_period_ticks = 1;
+    /// Threads in [1, WorkerPool::kMaxThreads] that share the joints' fits at each update (the joints are
+    /// independent problems; same results as 1 thread): 1 = all on the calling thread; more start a
+    /// preallocated WorkerPool per Context (its workspace).
+    int worker_threads = 1;
   };
   static constexpr int kMaxHyperparameterPeriodTicks = 1000000;
 

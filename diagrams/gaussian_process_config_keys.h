@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 
+#include "blocks/framework/worker_pool.h"
 #include "blocks/gaussian_process_error_model.h"
 #include "diagrams/config_schema.h"
 
@@ -58,6 +59,14 @@ void AddGaussianProcessKeys(ConfigSchema<Config>& schema,
           [gp](const Config& c) {
             Config copy = c;
             return gp(copy).hyperparameter_period_ticks;
+          })
+      .Integer(
+          "gp.worker_threads", 1, WorkerPool::kMaxThreads,
+          "threads that share the joints' GP fits at each tick (same results as 1; 1 = the control thread only)",
+          [gp](Config& c, std::int64_t v) { gp(c).worker_threads = static_cast<int>(v); },
+          [gp](const Config& c) {
+            Config copy = c;
+            return gp(copy).worker_threads;
           });
   const char* names[3] = {"noise_std", "signal_std", "length_scale"};
   const char* meanings[3] = {"sigma_y [N or N m]", "sigma_f [N or N m]", "lambda [input units]"};

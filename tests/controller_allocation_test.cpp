@@ -91,15 +91,17 @@ TEST(ControllerAllocationTest, SimulatorStepWithPlantIntegrationDoesNotAllocate)
   EXPECT_EQ(simulator.context().tick(), kWarmUpTicks + kMeasuredTicks);
 }
 
-TEST(ControllerAllocationTest, KukaTickWithGpOnSevenJointsAndPayloadAttachDoesNotAllocate) {
-  // The KUKA study's GP+CONST diagram on the fitted model with the inertia-weighted offset step, friction, all
-  // noise, and a payload attached in the middle of the measured ticks: the whole Simulator::Step (controller,
-  // 7-joint GP with 21-D inputs, Simbody arm integrated by SUNDIALS).
+/// The KUKA study's GP+CONST diagram on the fitted model with the inertia-weighted offset step, friction, all
+/// noise, and a payload attached in the middle of the measured ticks: the whole Simulator::Step (controller,
+/// 7-joint GP with 21-D inputs, Simbody arm integrated by SUNDIALS), with the GP in the given mode.
+void ExpectKukaTickDoesNotAllocate(int hyperparameter_period_ticks, int worker_threads) {
   KukaConfig config;
   config.variant = ControllerVariant::kGpConst;
   config.model_urdf = "kuka_lwr4_fitted";
   config.payload_mass_kg = 1.0;
   config.payload_attach_time_sec = 0.001 * (kWarmUpTicks + kMeasuredTicks / 2);
+  config.gp.hyperparameter_period_ticks = hyperparameter_period_ticks;
+  config.gp.worker_threads = worker_threads;
   const KukaScenario scenario(config);
   const auto* gp = dynamic_cast<const GaussianProcessErrorModel*>(&scenario.diagram().GetBlock("gp"));
   ASSERT_NE(gp, nullptr);
@@ -118,10 +120,26 @@ TEST(ControllerAllocationTest, KukaTickWithGpOnSevenJointsAndPayloadAttachDoesNo
     for (int k = 0; k < kMeasuredTicks; ++k) simulator.Step();
     allocations = counter.count();
   }
-  EXPECT_EQ(allocations, 0) << "heap allocations in " << kMeasuredTicks << " ticks of the KUKA diagram";
-  // Every measured tick ran the GP's step on all 7 joints.
-  EXPECT_EQ(HyperparameterUpdates(*gp, simulator.context()) - updates_before, 7 * kMeasuredTicks);
+  EXPECT_EQ(allocations, 0) << "heap allocations in " << kMeasuredTicks << " ticks of the KUKA diagram (period "
+                            << hyperparameter_period_ticks << ", " << worker_threads << " worker threads)";
+  // The paper's algorithm steps all 7 joints every tick; the amortised mode one joint in k per tick on average.
+  const std::int64_t steps = HyperparameterUpdates(*gp, simulator.context()) - updates_before;
+  if (hyperparameter_period_ticks == 1) {
+    EXPECT_EQ(steps, 7 * kMeasuredTicks);
+  } else {
+    EXPECT_NEAR(static_cast<double>(steps), 7.0 * kMeasuredTicks / hyperparameter_period_ticks, 7.0);
+  }
   EXPECT_TRUE(simulator.context().output(gp->output("psi")).allFinite());
+}
+
+TEST(ControllerAllocationTest, KukaTickWithGpOnSevenJointsAndPayloadAttachDoesNotAllocate) {
+  ExpectKukaTickDoesNotAllocate(1, 1);
+}
+
+TEST(ControllerAllocationTest, KukaTickDoesNotAllocateInTheAmortisedModeNorWithWorkerThreads) {
+  ExpectKukaTickDoesNotAllocate(10, 1);
+  ExpectKukaTickDoesNotAllocate(1, 2);
+  ExpectKukaTickDoesNotAllocate(10, 2);
 }
 
 }  // namespace

@@ -514,6 +514,37 @@ TEST(GaussianProcessErrorModelTest, AmortisedModeMatchesDenseReference) {
   ExpectBlockMatchesReference(Amortised(ArmParams(20, 2, 1.0), 10), 400, 13, /*expect_rejections=*/true);
 }
 
+TEST(GaussianProcessErrorModelTest, WorkerThreadsGiveTheSameResultsAsOneThread) {
+  auto threaded = ArmParams(50, 1, 1.0);
+  threaded.worker_threads = 2;
+  ExpectBlockMatchesReference(threaded, 150, 11);
+  ExpectBlockMatchesReference(Amortised(threaded, 3), 150, 12);
+  // Bit for bit: each joint's fit is the same computation on whichever thread runs it.
+  const int ticks = 120;
+  const ArmSignals x = MakeArmSignals(ticks, 19);
+  std::vector<Eigen::VectorXd> psi[2];
+  for (int threads : {1, 3}) {
+    DiagramBuilder builder;
+    auto& source = builder.Add<ArmSource>("signals", x);
+    auto params = ArmParams(40, 1, 1.0);
+    params.worker_threads = threads;
+    auto& gp = builder.Add<GaussianProcessErrorModel>("gp", ArmModel(), params, kDt);
+    for (const char* port : {"q", "qdot", "qdd_desired", "qdd_actual", "tau"}) {
+      builder.Connect(source.output(port), gp.input(port));
+    }
+    const Diagram diagram = builder.Build();
+    std::unique_ptr<Context> context = diagram.CreateContext();
+    for (int k = 0; k < ticks; ++k) {
+      context->SetTick(k, k * kDt);
+      diagram.EvaluateOutputs(*context);
+      psi[threads == 1 ? 0 : 1].push_back(context->output(gp.output("psi")));
+      diagram.ApplyDiscreteUpdates(*context);
+    }
+  }
+  for (int k = 0; k < ticks; ++k) ASSERT_EQ(psi[0][k], psi[1][k]) << "tick " << k;
+  EXPECT_NE(psi[0].back(), Eigen::VectorXd::Zero(kArmJoints));
+}
+
 TEST(GaussianProcessErrorModelTest, AmortisedModeStepsEachJointOncePerPeriod) {
   const int period = 4, ticks = 121;
   const ArmSignals x = MakeArmSignals(ticks, 17);
@@ -562,6 +593,11 @@ TEST(GaussianProcessErrorModelTest, ConstructorErrorsNameTheParameterAndRange) {
     auto amortised = SmallWindow();
     amortised.hyperparameter_period_ticks = period;
     EXPECT_TRUE(Rejects(amortised, {"hyperparameter_period_ticks", "[1, 1000000]", std::to_string(period)}));
+  }
+  for (int threads : {0, 65}) {
+    auto pooled = SmallWindow();
+    pooled.worker_threads = threads;
+    EXPECT_TRUE(Rejects(pooled, {"worker_threads", "[1, 64]", std::to_string(threads)}));
   }
   params = SmallWindow();
   params.min_points = 9;

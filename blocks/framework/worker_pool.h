@@ -19,7 +19,8 @@ struct WorkerPoolState;  // the shared atomics and the threads, in worker_pool.c
 /// Distribution: dynamic. The indices are claimed one at a time from a shared atomic counter by the caller
 /// and by every worker that is awake, so a few uneven tasks (7 joints on 2 threads) balance themselves, and
 /// a worker that wakes late only takes fewer indices: the caller never waits for a worker that has not
-/// started a task, so a call is never much slower than the plain loop.
+/// started a task. It does wait for a worker preempted in the middle of a task, so on an oversubscribed
+/// machine a call can be slower than the plain loop.
 ///
 /// Waiting: between calls the workers spin (with a pause instruction) for `spin_before_sleep`, then sleep
 /// on a futex; a call wakes sleeping workers with one futex wake. The caller waits for the last running
