@@ -37,3 +37,7 @@ add_test(NAME cmake.ndebug_rule_all_build_types
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/ndebug_rule
                  -DCMAKE_GENERATOR=${CMAKE_GENERATOR} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/ndebug_rule_test.cmake)
+# IDLEARN_SANITIZE: a bad value stops the configuration with the option and the allowed values.
+add_test(NAME cmake.sanitize_option_rejects_bad_values
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sanitize_option
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/sanitize_option_test.cmake)
