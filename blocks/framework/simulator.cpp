@@ -1,5 +1,7 @@
 #include "blocks/framework/simulator.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -50,23 +52,50 @@ void Simulator::EvaluateOutputs() {
   for (const Monitor& monitor : monitors_) monitor(*context_);
 }
 
-void Simulator::Step() {
+void Simulator::Step() { StepPhases(nullptr); }
+
+StepPhaseDurations Simulator::TimedStep() {
+  StepPhaseDurations durations;
+  StepPhases(&durations);
+  return durations;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Microseconds from `start` to now, and `start` moved to now.
+double LapMicroseconds(Clock::time_point& start) {
+  const Clock::time_point now = Clock::now();
+  const double us = std::chrono::duration<double, std::micro>(now - start).count();
+  start = now;
+  return us;
+}
+
+}  // namespace
+
+void Simulator::StepPhases(StepPhaseDurations* durations) {
   if (!initialized_) throw std::logic_error("Simulator::Step() before Initialize()");
+  Clock::time_point lap;
+  if (durations) lap = Clock::now();
   const double t = static_cast<double>(tick_) * tick_period_sec_;
   if (context_->tick() != tick_ || context_->time_sec() != t) context_->SetTick(tick_, t);
   if (!context_->outputs_current()) EvaluateOutputs();
   diagram_.ApplyDiscreteUpdates(*context_);
   ++tick_;
   const double t_next = static_cast<double>(tick_) * tick_period_sec_;
+  if (durations) durations->discrete_update_us = LapMicroseconds(lap);
   if (integrator_) {
     double* x = state_.data();
     std::copy(context_->continuous(), context_->continuous() + state_.size(), x);
     integrator_->Reset(t, x);
     integrator_->IntegrateTo(t_next, x);
     std::copy(x, x + state_.size(), context_->continuous());
+    if (durations) durations->integration_us = LapMicroseconds(lap);
   }
   context_->SetTick(tick_, t_next);
   EvaluateOutputs();
+  if (durations) durations->output_evaluation_us = LapMicroseconds(lap);
 }
 
 void Simulator::AdvanceTo(double t_sec) {

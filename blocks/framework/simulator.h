@@ -19,6 +19,16 @@ struct SimulatorOptions {
   double tick_period_sec = 0.0;   ///< base tick; 0 takes the diagram's shortest update period
 };
 
+/// Wall-clock durations [us] of the phases of one Simulator::TimedStep() (steady clock), numbered as in
+/// Simulator's class comment: the controller's share of a tick is everything but the plant's integration.
+struct StepPhaseDurations {
+  double discrete_update_us = 0.0;    ///< phases 1-2: stale outputs re-evaluated, the due updates committed
+  double integration_us = 0.0;        ///< phase 3: the continuous state integrated over the tick (0 without any)
+  double output_evaluation_us = 0.0;  ///< phase 4: every output evaluated at the new tick, the monitors called
+  /// The control tick without the plant integration: discrete_update_us + output_evaluation_us.
+  double controller_us() const { return discrete_update_us + output_evaluation_us; }
+};
+
 /// Runs a Diagram in its own Context. Tick k happens at t_k = k * tick_period (an integer count, never
 /// an accumulated sum). The outputs are kept consistent with the state: Initialize() evaluates them at
 /// tick 0, and every Step() ends by evaluating them at its new tick, so after Step() or AdvanceTo() the
@@ -29,8 +39,9 @@ struct SimulatorOptions {
 ///      hold), restarting the integrator at t_k so the input jump is never smoothed over;
 ///   4. evaluate every output at (t_{k+1}, x_c(t_{k+1}), x_d[k+1]).
 /// The monitors are called after every evaluation, so a logger records ticks 0..K after K steps (the
-/// final state included). After Initialize(), Step() and AdvanceTo() perform no heap allocation (given
-/// allocation-free blocks).
+/// final state included). After Initialize(), Step(), TimedStep() and AdvanceTo() perform no heap
+/// allocation (given allocation-free blocks). TimedStep() times phases 1-2, 3 and 4 apart, so a benchmark
+/// can time the controller (updates and output evaluation) without the plant's integration.
 class Simulator {
  public:
   /// Called after the outputs are evaluated (for logging): once per tick, and again for a tick whose
@@ -54,6 +65,9 @@ class Simulator {
   void Initialize();
   /// Performs one tick (see the class comment).
   void Step();
+  /// Performs one tick exactly as Step() (same results, no allocation) and returns the durations of its
+  /// phases, e.g. to time the controller apart from the plant's integration.
+  StepPhaseDurations TimedStep();
   /// Steps until the time reaches `t_sec` (ticks whose start lies before `t_sec`, to within 1e-9 tick).
   void AdvanceTo(double t_sec);
   /// Integrator counters since Initialize().
@@ -65,6 +79,8 @@ class Simulator {
   double tick_period_sec_;
   std::unique_ptr<Context> context_;
   void EvaluateOutputs();
+  /// Step() body; times its phases into `durations` unless it is null.
+  void StepPhases(StepPhaseDurations* durations);
 
   std::unique_ptr<OdeIntegrator> integrator_;
   std::vector<double> state_;

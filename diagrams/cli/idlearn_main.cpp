@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "diagrams/cli/bench_tick_command.h"
 #include "diagrams/cli/dynamics_command.h"
 #include "diagrams/cli/embedded_scenarios.h"
 #include "diagrams/cli/merge_command.h"
@@ -116,6 +117,8 @@ int main(int argc, char** argv) {
   dot->add_option("--set", dot_overrides, "Override a key, key=value");
   DynamicsRequest dynamics_request;
   CLI::App* dynamics = AddDynamicsCommand(app, dynamics_request);
+  BenchTickRequest bench_tick_request;
+  CLI::App* bench_tick = AddBenchTickCommand(app, bench_tick_request);
 
   try {
     app.parse(argc, argv);
@@ -152,6 +155,11 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*dynamics) return RunDynamicsCommand(dynamics_request, std::cout, std::cerr);
+    if (*bench_tick) {
+      std::string source;
+      const ScenarioDocument document = LoadDocument(bench_tick_request.config, bench_tick_request.overrides, source);
+      return RunBenchTickCommand(document, source, bench_tick_request, std::cout);
+    }
     if (*dot) {
       std::string source;
       const ScenarioDocument document = LoadDocument(dot_config, dot_overrides, source);

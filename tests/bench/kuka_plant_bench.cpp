@@ -6,11 +6,11 @@
 // goals and holds it, so joint velocities cross zero and rest in the steep stiction band of the friction.
 // KukaPlantStep: each repetition is one iteration = one tick: it sets the recorded state and torque of the
 // next tick and steps once, so the repetitions cover the same 4000 ticks for every setting and the statistics
-// (median, p99 over the repetitions) are those of single ticks. Counters: integrator steps and right-hand-side
-// evaluations per tick (their means over the repetitions).
-// KukaPlantAccuracy: against a tight reference (ARKODE Dormand-Prince, tolerances 1e-12): the largest
-// position (rad) and velocity (rad/s) difference after one tick over the 4000 recorded ticks, and the largest
-// position difference over a 1 s open-loop replay of the recorded torques from the recorded start.
+// (median, p99, p99.9, max over the repetitions) are those of single ticks. Counters: integrator steps and
+// right-hand-side evaluations per tick (their means over the repetitions). KukaPlantAccuracy: against a tight reference
+// (ARKODE Dormand-Prince, tolerances 1e-12): the largest position (rad) and velocity (rad/s) difference after one tick
+// over the 4000 recorded ticks, and the largest position difference over a 1 s open-loop replay of the recorded torques
+// from the recorded start.
 
 #include <benchmark/benchmark.h>
 
@@ -223,6 +223,8 @@ void Register(const char* name, const IntegratorSettings& settings) {
       ->ReportAggregatesOnly(true)
       ->ComputeStatistics("p50", [](const std::vector<double>& v) { return Percentile(v, 0.50); })
       ->ComputeStatistics("p99", [](const std::vector<double>& v) { return Percentile(v, 0.99); })
+      ->ComputeStatistics("p999", [](const std::vector<double>& v) { return Percentile(v, 0.999); })
+      ->ComputeStatistics("max", [](const std::vector<double>& v) { return Percentile(v, 1.0); })
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark((std::string("KukaPlantAccuracy/") + name).c_str(), BM_KukaPlantAccuracy, settings)
       ->Iterations(1)

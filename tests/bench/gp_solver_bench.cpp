@@ -1,0 +1,161 @@
+// The GP's solver-level work of one control tick (SquaredExponentialGp and UpdateSmoothedHyperparameters,
+// no framework): squared distances of the data window, one smoothed hyperparameter update (1 gradient step)
+// and one prediction, for windows of N in {25, 50, 100} points and inputs of dimension D = 6 (q, qdot, qddot
+// of a 2-joint arm) or D = 21 (7 joints); and its components (Fit, gradient, distance matrix) for attribution.
+// Each benchmark repeats 5 times and reports mean / median / stddev / max; the window slides along a
+// recorded trajectory so that accepted and rejected updates both occur.
+// The block-level tick (GaussianProcessErrorModel in a diagram, against the dense reference) is in
+// gp_tick_bench.cpp.
+
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "solvers/hyperparameter_update.h"
+#include "solvers/squared_exponential_gp.h"
+
+namespace idlearn {
+namespace {
+
+constexpr int kSlidingSteps = 256;     // distinct windows cycled through
+constexpr double kTickSeconds = 0.01;  // one sample per 10 ms control tick
+constexpr int kJointsPlanar = 2;
+
+/// A joint-space trajectory (q, qdot, qddot stacked, dimension x samples) and per-joint torque-error
+/// targets (samples x joints, so that a window of one joint is a contiguous segment).
+struct Trajectory {
+  Eigen::MatrixXd inputs;
+  Eigen::MatrixXd targets;
+};
+
+Trajectory MakeTrajectory(int dimension, int samples) {
+  const int joints = dimension / 3;
+  std::mt19937 rng(42);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  Trajectory trajectory{Eigen::MatrixXd(dimension, samples), Eigen::MatrixXd(samples, joints)};
+  for (int s = 0; s < samples; ++s) {
+    const double t = s * kTickSeconds;
+    for (int j = 0; j < joints; ++j) {
+      const double w = 1.0 + 0.37 * j, phase = 0.5 * j, amplitude = 0.8;
+      const double q = amplitude * std::sin(w * t + phase);
+      const double qd = amplitude * w * std::cos(w * t + phase);
+      const double qdd = -amplitude * w * w * std::sin(w * t + phase) + 0.05 * noise(rng);  // finite differences
+      trajectory.inputs(j, s) = q;
+      trajectory.inputs(joints + j, s) = qd;
+      trajectory.inputs(2 * joints + j, s) = qdd;
+      // Friction- and gravity-like modelling error plus measurement noise.
+      trajectory.targets(s, j) = 0.3 * std::tanh(5.0 * qd) + 0.2 * std::sin(q) + 0.05 * qdd + 0.02 * noise(rng);
+    }
+  }
+  return trajectory;
+}
+
+HyperparameterUpdateSettings BenchSettings() {
+  HyperparameterUpdateSettings settings;
+  settings.smoothing = 0.1;
+  settings.gradient_steps = 1;
+  settings.step_size = 0.5;
+  return settings;
+}
+
+/// One joint: distances of the window + hyperparameter update + prediction at the next input.
+void BM_GpJointTick(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const int dimension = static_cast<int>(state.range(1));
+  const Trajectory trajectory = MakeTrajectory(dimension, n + kSlidingSteps + 1);
+  const HyperparameterUpdateSettings settings = BenchSettings();
+  SquaredExponentialGp gp(n);
+  Eigen::MatrixXd distances(n, n);
+  Eigen::VectorXd to_query(n);
+  GpHyperparameters smoothed{0.1, 0.5, 2.0};
+  int window = 0;
+  int accepted = 0;
+  for (auto _ : state) {
+    const auto inputs = trajectory.inputs.middleCols(window, n);
+    SquaredExponentialGp::ComputeSquaredDistances(inputs, distances);
+    accepted +=
+        UpdateSmoothedHyperparameters(distances, trajectory.targets.col(0).segment(window, n), settings, &smoothed, &gp)
+            .accepted;
+    SquaredExponentialGp::ComputeSquaredDistancesToPoint(inputs, trajectory.inputs.col(window + n), to_query);
+    benchmark::DoNotOptimize(gp.Predict(to_query));
+    window = (window + 1) % kSlidingSteps;
+  }
+  state.counters["accept_rate"] =
+      benchmark::Counter(static_cast<double>(accepted) / static_cast<double>(state.iterations()));
+}
+
+/// The planar arm's full tick: one shared distance matrix, then update + predict for both joints.
+void BM_GpPlanarTick(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const int dimension = 3 * kJointsPlanar;
+  const Trajectory trajectory = MakeTrajectory(dimension, n + kSlidingSteps + 1);
+  const HyperparameterUpdateSettings settings = BenchSettings();
+  std::vector<SquaredExponentialGp> gps(kJointsPlanar, SquaredExponentialGp(n));
+  std::vector<GpHyperparameters> smoothed(kJointsPlanar, GpHyperparameters{0.1, 0.5, 2.0});
+  Eigen::MatrixXd distances(n, n);
+  Eigen::VectorXd to_query(n);
+  int window = 0;
+  for (auto _ : state) {
+    const auto inputs = trajectory.inputs.middleCols(window, n);
+    SquaredExponentialGp::ComputeSquaredDistances(inputs, distances);
+    SquaredExponentialGp::ComputeSquaredDistancesToPoint(inputs, trajectory.inputs.col(window + n), to_query);
+    for (int j = 0; j < kJointsPlanar; ++j) {
+      UpdateSmoothedHyperparameters(distances, trajectory.targets.col(j).segment(window, n), settings, &smoothed[j],
+                                    &gps[j]);
+      benchmark::DoNotOptimize(gps[j].Predict(to_query));
+    }
+    window = (window + 1) % kSlidingSteps;
+  }
+}
+
+/// Components, for attribution: Fit alone, gradient alone, distance matrix alone.
+void BM_GpFit(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Trajectory trajectory = MakeTrajectory(6, n);
+  SquaredExponentialGp gp(n);
+  Eigen::MatrixXd distances(n, n);
+  SquaredExponentialGp::ComputeSquaredDistances(trajectory.inputs, distances);
+  const Eigen::VectorXd targets = trajectory.targets.col(0);
+  for (auto _ : state) benchmark::DoNotOptimize(gp.Fit(distances, targets, {0.05, 0.5, 1.5}));
+}
+
+void BM_GpGradient(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Trajectory trajectory = MakeTrajectory(6, n);
+  SquaredExponentialGp gp(n);
+  Eigen::MatrixXd distances(n, n);
+  SquaredExponentialGp::ComputeSquaredDistances(trajectory.inputs, distances);
+  const Eigen::VectorXd targets = trajectory.targets.col(0);
+  gp.Fit(distances, targets, {0.05, 0.5, 1.5});
+  for (auto _ : state) benchmark::DoNotOptimize(gp.LogLikelihoodGradient());
+}
+
+void BM_GpSquaredDistances(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Trajectory trajectory = MakeTrajectory(static_cast<int>(state.range(1)), n);
+  Eigen::MatrixXd distances(n, n);
+  for (auto _ : state) {
+    SquaredExponentialGp::ComputeSquaredDistances(trajectory.inputs, distances);
+    benchmark::DoNotOptimize(distances.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+void Configure(benchmark::internal::Benchmark* benchmark) {
+  benchmark->Unit(benchmark::kMicrosecond)->MinTime(0.1)->Repetitions(5)->ReportAggregatesOnly(true);
+  benchmark->ComputeStatistics("max",
+                               [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); });
+}
+
+BENCHMARK(BM_GpJointTick)->ArgNames({"N", "D"})->ArgsProduct({{25, 50, 100}, {6, 21}})->Apply(Configure);
+BENCHMARK(BM_GpPlanarTick)->ArgName("N")->Arg(25)->Arg(50)->Arg(100)->Apply(Configure);
+BENCHMARK(BM_GpFit)->ArgName("N")->Arg(25)->Arg(50)->Arg(100)->Apply(Configure);
+BENCHMARK(BM_GpGradient)->ArgName("N")->Arg(25)->Arg(50)->Arg(100)->Apply(Configure);
+BENCHMARK(BM_GpSquaredDistances)->ArgNames({"N", "D"})->ArgsProduct({{50}, {6, 21}})->Apply(Configure);
+
+}  // namespace
+}  // namespace idlearn
