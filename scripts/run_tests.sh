@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# The whole test suite (docs/build_types.md):
+#   release   build/ in Release, every test: the README's test command
+#   sanitize  build-asan/ in RelWithDebInfo with IDLEARN_SANITIZE=address,undefined, every test again
+#             (benchmarks are not built: ctest does not run them; see docs/build_types.md)
+#   all       both, release first (the default)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+pass="${1:-all}"
+case "$pass" in
+  release | sanitize | all) ;;
+  *) echo "usage: bash scripts/run_tests.sh [release|sanitize|all]" >&2; exit 2 ;;
+esac
+if [ "$pass" != sanitize ]; then
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build -j2 && ctest --test-dir build --output-on-failure -j2
+fi
+if [ "$pass" != release ]; then
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIDLEARN_SANITIZE=address,undefined \
+    -DIDLEARN_BUILD_BENCHMARKS=OFF && cmake --build build-asan -j2 && ctest --test-dir build-asan --output-on-failure -j2
+fi
