@@ -96,8 +96,13 @@ HyperparameterUpdateResult UpdateSmoothedHyperparameters(const Eigen::Ref<const 
       break;
     }
     last_fitted = theta;
+    const Eigen::Vector3d gradient = gp->LogLikelihoodGradient();
+    if (!gradient.allFinite()) {
+      result.non_finite_gradient = true;
+      break;  // theta stays at the last fitted point
+    }
     const Eigen::Vector3d log_step =
-        (settings.step_size * inverse_size * gp->LogLikelihoodGradient()).cwiseMax(-max_step).cwiseMin(max_step);
+        (settings.step_size * inverse_size * gradient).cwiseMax(-max_step).cwiseMin(max_step);
     theta = Clamp({theta.noise_std * std::exp(log_step(0)), theta.signal_std * std::exp(log_step(1)),
                    theta.length_scale * std::exp(log_step(2))},
                   settings);

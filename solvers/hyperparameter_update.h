@@ -37,6 +37,9 @@ struct HyperparameterUpdateResult {
   double log_likelihood_after = 0.0;
   /// (1 - epsilon) theta_s + epsilon theta, componentwise in the natural parameters.
   GpHyperparameters candidate{0.0, 0.0, 0.0};
+  /// A gradient was not finite (e.g. overflowing alpha_i alpha_j): the ascent stopped before that step, and
+  /// if it was the first, the update is rejected.
+  bool non_finite_gradient = false;
 };
 
 /// Throws std::invalid_argument naming the offending field and its allowed range.
@@ -47,7 +50,7 @@ void ValidateHyperparameterUpdateSettings(const HyperparameterUpdateSettings& se
 ///  1. clamp theta_s into the bounds, fit at theta_s -> L0;
 ///  2. theta <- theta_s, then settings.gradient_steps steps
 ///     log theta <- log theta + clip(step_size * grad log p(y | X, theta) / n, +-kMaxLogStep), clamped to
-///     the bounds, refitting between steps;
+///     the bounds, refitting between steps; a non-finite gradient ends the ascent where it is;
 ///  3. candidate = (1 - epsilon) theta_s + epsilon theta; fit at the candidate -> L1;
 ///  4. if L1 > L0, *smoothed = candidate, otherwise *smoothed keeps the clamped theta_s.
 /// On return `gp` holds the fit at the returned *smoothed (restored from a checkpoint on rejection, no

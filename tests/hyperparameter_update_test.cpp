@@ -287,6 +287,32 @@ TEST(HyperparameterUpdateTest, InvalidSettingsThrowNamingTheField) {
   EXPECT_THROW(UpdateSmoothedHyperparameters(d, y, valid, &smoothed, nullptr), std::invalid_argument);
 }
 
+TEST(HyperparameterUpdateTest, NonFiniteGradientIsARejectedUpdateNotAThrow) {
+  // Targets of +-1e148 at sigma_y = sigma_f = 1e-4 (K ~ 2e-8 I): the fit and its likelihood are finite
+  // (y^T alpha ~ 3e304), but alpha_i alpha_j ~ 2.5e311 overflows, so the gradient is not finite. The step is
+  // not taken: the update is rejected and the fit at theta_s is kept.
+  const int n = 6;
+  Eigen::MatrixXd x(2, n);
+  for (int i = 0; i < n; ++i) x.col(i) << 0.3 * i, std::sin(static_cast<double>(i));
+  Eigen::MatrixXd d(n, n);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  Eigen::VectorXd y(n);
+  for (int i = 0; i < n; ++i) y(i) = (i % 2 == 0 ? 1.0 : -1.0) * 1e148;
+  const GpHyperparameters start{1e-4, 1e-4, 1.0};
+  SquaredExponentialGp gp(n);
+  ASSERT_TRUE(gp.Fit(d, y, start));
+  ASSERT_TRUE(std::isfinite(gp.log_marginal_likelihood()));
+  ASSERT_FALSE(gp.LogLikelihoodGradient().allFinite());
+  GpHyperparameters smoothed = start;
+  HyperparameterUpdateResult result;
+  ASSERT_NO_THROW(result = UpdateSmoothedHyperparameters(d, y, HyperparameterUpdateSettings{}, &smoothed, &gp));
+  EXPECT_FALSE(result.accepted);
+  EXPECT_TRUE(result.non_finite_gradient);
+  ExpectHyperparametersEqual(smoothed, start);
+  EXPECT_EQ(gp.size(), n);
+  EXPECT_EQ(gp.log_marginal_likelihood(), result.log_likelihood_before);
+}
+
 TEST(HyperparameterUpdateTest, FailedFitAtSmoothedHyperparametersLeavesPrior) {
   SquaredExponentialGp gp(4);
   Eigen::MatrixXd d = Eigen::MatrixXd::Ones(4, 4);
