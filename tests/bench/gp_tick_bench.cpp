@@ -109,8 +109,8 @@ class BlockRig {
   BlockRig(int joints, int n, int hyperparameter_period_ticks, int worker_threads) {
     DiagramBuilder builder;
     auto& source = builder.Add<bench::SignalSource>("signals", Signals(joints));
-    gp_ = &builder.Add<GaussianProcessErrorModel>("gp", Model(joints), GpParams(n, hyperparameter_period_ticks),
-                                                  kSignalTickSec);
+    gp_ = &builder.Add<GaussianProcessErrorModel>(
+        "gp", Model(joints), GpParams(n, hyperparameter_period_ticks, worker_threads), kSignalTickSec);
     for (const char* port : {"q", "qdot", "qdd_desired", "qdd_actual", "tau"}) {
       builder.Connect(source.output(port), gp_->input(port));
     }
