@@ -41,7 +41,7 @@ ${usage}")
   endif()
   add_compile_options(${compile_flags})
   add_link_options(${IDLEARN_SANITIZE_FLAGS})
-  # These sanitizers replace malloc and free; tests/allocation_counter.cpp then counts through their
+  # These sanitizers replace malloc and free; diagrams/cli/heap_allocation_counter.cpp (the program's and the tests' counter) then counts through their
   # allocator hooks (compilers announce ASan and TSan themselves, LeakSanitizer alone not).
   if("address" IN_LIST seen OR "thread" IN_LIST seen OR "leak" IN_LIST seen)
     add_compile_definitions(IDLEARN_SANITIZER_ALLOCATOR)

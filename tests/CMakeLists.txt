@@ -2,7 +2,7 @@
 # keeps CI fast). idlearn_cli_tests: tests/cli/*_test.cpp, the tests of the command-line application,
 # compiled with the application's sources (they are in no library).
 file(GLOB IDLEARN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(idlearn_tests ${IDLEARN_TEST_SOURCES} allocation_counter.cpp)
+add_executable(idlearn_tests ${IDLEARN_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/diagrams/cli/heap_allocation_counter.cpp)
 target_link_libraries(idlearn_tests PRIVATE idlearn::idlearn GTest::gtest_main)
 idlearn_executable(idlearn_tests)
 include(GoogleTest)

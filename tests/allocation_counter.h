@@ -1,22 +1,14 @@
 #pragma once
 /// @file
-/// Counts every heap allocation (malloc, calloc, realloc, aligned allocations and thus operator new) made
-/// by any thread of the test binary while a ScopedAllocationCounter is alive, also under AddressSanitizer,
-/// ThreadSanitizer and LeakSanitizer (through their allocator hooks; see allocation_counter.cpp).
+/// The tests' name for the program's heap-allocation counter (diagrams/cli/heap_allocation_counter.h, which
+/// idlearn_tests compiles in as the idlearn program does): every heap allocation by any thread while a
+/// ScopedAllocationCounter is alive, also under AddressSanitizer, ThreadSanitizer and LeakSanitizer.
 
-#include <cstdint>
+#include "diagrams/cli/heap_allocation_counter.h"
 
 namespace idlearn::testing {
 
 /// Counts heap allocations between construction and count(). Not nestable.
-class ScopedAllocationCounter {
- public:
-  ScopedAllocationCounter();
-  ~ScopedAllocationCounter();
-  ScopedAllocationCounter(const ScopedAllocationCounter&) = delete;
-  ScopedAllocationCounter& operator=(const ScopedAllocationCounter&) = delete;
-  /// Allocations made so far inside this scope.
-  std::int64_t count() const;
-};
+using ScopedAllocationCounter = ::idlearn::HeapAllocationCounter;
 
 }  // namespace idlearn::testing

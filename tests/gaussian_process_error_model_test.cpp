@@ -514,6 +514,37 @@ TEST(GaussianProcessErrorModelTest, AmortisedModeMatchesDenseReference) {
   ExpectBlockMatchesReference(Amortised(ArmParams(20, 2, 1.0), 10), 400, 13, /*expect_rejections=*/true);
 }
 
+/// The block in a diagram fed by recorded arm signals, ticked by hand (outputs, then the update).
+class ArmSignalRun {
+ public:
+  ArmSignalRun(const ArmSignals& signals, const GaussianProcessErrorModel::Params& params) {
+    DiagramBuilder builder;
+    auto& source = builder.Add<ArmSource>("signals", signals);
+    gp_ = &builder.Add<GaussianProcessErrorModel>("gp", ArmModel(), params, kDt);
+    for (const char* port : {"q", "qdot", "qdd_desired", "qdd_actual", "tau"}) {
+      builder.Connect(source.output(port), gp_->input(port));
+    }
+    diagram_ = std::make_unique<Diagram>(builder.Build());
+    context_ = diagram_->CreateContext();
+  }
+  /// Ticks 0 .. ticks-1; appends each tick's output psi to `psi` if given.
+  void Run(int ticks, std::vector<Eigen::VectorXd>* psi = nullptr) {
+    for (int k = 0; k < ticks; ++k) {
+      context_->SetTick(k, k * kDt);
+      diagram_->EvaluateOutputs(*context_);
+      if (psi != nullptr) psi->push_back(context_->output(gp_->output("psi")));
+      diagram_->ApplyDiscreteUpdates(*context_);
+    }
+  }
+  const GaussianProcessErrorModel& gp() const { return *gp_; }
+  const Context& context() const { return *context_; }
+
+ private:
+  GaussianProcessErrorModel* gp_ = nullptr;
+  std::unique_ptr<Diagram> diagram_;
+  std::unique_ptr<Context> context_;
+};
+
 TEST(GaussianProcessErrorModelTest, WorkerThreadsGiveTheSameResultsAsOneThread) {
   auto threaded = ArmParams(50, 1, 1.0);
   threaded.worker_threads = 2;
@@ -524,22 +555,10 @@ TEST(GaussianProcessErrorModelTest, WorkerThreadsGiveTheSameResultsAsOneThread) 
   const ArmSignals x = MakeArmSignals(ticks, 19);
   std::vector<Eigen::VectorXd> psi[2];
   for (int threads : {1, 3}) {
-    DiagramBuilder builder;
-    auto& source = builder.Add<ArmSource>("signals", x);
     auto params = ArmParams(40, 1, 1.0);
     params.worker_threads = threads;
-    auto& gp = builder.Add<GaussianProcessErrorModel>("gp", ArmModel(), params, kDt);
-    for (const char* port : {"q", "qdot", "qdd_desired", "qdd_actual", "tau"}) {
-      builder.Connect(source.output(port), gp.input(port));
-    }
-    const Diagram diagram = builder.Build();
-    std::unique_ptr<Context> context = diagram.CreateContext();
-    for (int k = 0; k < ticks; ++k) {
-      context->SetTick(k, k * kDt);
-      diagram.EvaluateOutputs(*context);
-      psi[threads == 1 ? 0 : 1].push_back(context->output(gp.output("psi")));
-      diagram.ApplyDiscreteUpdates(*context);
-    }
+    ArmSignalRun run(x, params);
+    run.Run(ticks, &psi[threads == 1 ? 0 : 1]);
   }
   for (int k = 0; k < ticks; ++k) ASSERT_EQ(psi[0][k], psi[1][k]) << "tick " << k;
   EXPECT_NE(psi[0].back(), Eigen::VectorXd::Zero(kArmJoints));
@@ -547,20 +566,10 @@ TEST(GaussianProcessErrorModelTest, WorkerThreadsGiveTheSameResultsAsOneThread) 
 
 TEST(GaussianProcessErrorModelTest, AmortisedModeStepsEachJointOncePerPeriod) {
   const int period = 4, ticks = 121;
-  const ArmSignals x = MakeArmSignals(ticks, 17);
-  DiagramBuilder builder;
-  auto& source = builder.Add<ArmSource>("signals", x);
-  auto& gp = builder.Add<GaussianProcessErrorModel>("gp", ArmModel(), Amortised(ArmParams(20, 1, 1.0), period), kDt);
-  for (const char* port : {"q", "qdot", "qdd_desired", "qdd_actual", "tau"}) {
-    builder.Connect(source.output(port), gp.input(port));
-  }
-  const Diagram diagram = builder.Build();
-  std::unique_ptr<Context> context = diagram.CreateContext();
-  for (int k = 0; k < ticks; ++k) {
-    context->SetTick(k, k * kDt);
-    diagram.EvaluateOutputs(*context);
-    diagram.ApplyDiscreteUpdates(*context);
-  }
+  ArmSignalRun run(MakeArmSignals(ticks, 17), Amortised(ArmParams(20, 1, 1.0), period));
+  run.Run(ticks);
+  const GaussianProcessErrorModel& gp = run.gp();
+  const Context& context = run.context();
   // The first tick stores its inputs, the second ingests a point (one in the window: no fit); every later
   // tick is an update u = 0, 1, ..., and joint j steps at the u with u mod 4 == j mod 4.
   const std::int64_t updates = ticks - 2;
@@ -568,7 +577,7 @@ TEST(GaussianProcessErrorModelTest, AmortisedModeStepsEachJointOncePerPeriod) {
   for (int j = 0; j < kArmJoints; ++j) {
     for (std::int64_t u = 0; u < updates; ++u) steps += (u % period == j % period) ? 1 : 0;
   }
-  EXPECT_EQ(gp.AcceptedUpdates(*context) + gp.RejectedUpdates(*context), steps);
+  EXPECT_EQ(gp.AcceptedUpdates(context) + gp.RejectedUpdates(context), steps);
   EXPECT_LT(steps, updates * kArmJoints / 3);
 }
 

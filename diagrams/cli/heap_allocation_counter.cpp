@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <cstdlib>
 
-// As tests/allocation_counter.cpp: a sanitizer that brings its own allocator (AddressSanitizer,
+// A sanitizer that brings its own allocator (AddressSanitizer,
 // ThreadSanitizer, LeakSanitizer: IDLEARN_SANITIZER_ALLOCATOR) intercepts malloc and free, so under one the
 // counter registers a malloc hook with the sanitizer's allocator; without one, the C allocator is interposed.
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__) || defined(IDLEARN_SANITIZER_ALLOCATOR)
