@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "diagrams/cli/output_folder.h"
 #include "diagrams/cli/sweep_command.h"
 #include "diagrams/kuka/kuka_excitation_experiment.h"
 #include "diagrams/kuka/kuka_fit_config_schema.h"
@@ -36,7 +37,7 @@ int RunKukaFitDocument(const ScenarioDocument& document, const std::string& sour
     throw ConfigError("--shard " + options.shard->ToString() + ": " + source +
                       " is a kuka_fit scenario, one experiment and one fit; only sweeps (planar, kuka) are sharded");
   }
-  const std::string out_dir = options.out_dir.empty() ? "out/" + file.name : options.out_dir;
+  const std::string out_dir = options.out_dir.empty() ? DefaultOutputFolder(file.name) : options.out_dir;
   std::cerr << fmt::format("idlearn: scenario '{}': excitation {} s, then the rigid-body fit\n", file.name,
                            file.base.duration_sec);
   KukaFitRunResult result;

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "diagrams/cli/atomic_file.h"
+#include "diagrams/cli/output_folder.h"
 #include "diagrams/cli/scenario_kind.h"
 #include "diagrams/config_error.h"
 
@@ -154,7 +155,7 @@ int RunMergeCommand(const MergeRequest& request, std::ostream& out) {
   std::vector<ShardSummary> shards;
   for (const std::string& folder : request.folders) shards.push_back(ShardSummary::Read(folder));
   const MergedSweep sweep = CollectShards(shards);
-  const std::string out_dir = request.out_dir.empty() ? "out/" + sweep.name : request.out_dir;
+  const std::string out_dir = request.out_dir.empty() ? DefaultOutputFolder(sweep.name) : request.out_dir;
   for (const ShardSummary& shard : shards) {
     std::error_code error;
     if (fs::exists(out_dir) && fs::equivalent(out_dir, shard.folder(), error)) {

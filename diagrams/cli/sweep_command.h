@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "diagrams/cli/atomic_file.h"
+#include "diagrams/cli/output_folder.h"
 #include "diagrams/cli/progress_line.h"
 #include "diagrams/cli/scenario_file.h"
 #include "diagrams/cli/scenario_kind.h"
@@ -40,10 +41,11 @@ std::string SweptValues(const ConfigSchema<Config>& schema, const ScenarioFile<C
 }
 
 /// The output folder of a run of scenario `name`: `options.out_dir` if given, else out/<name>, or
-/// out/<name>/shard-K-of-N for a shard.
+/// out/<name>/shard-K-of-N for a shard (with the name made a safe folder name: DefaultOutputFolder).
 inline std::string OutputFolder(const std::string& name, const RunOptions& options) {
   if (!options.out_dir.empty()) return options.out_dir;
-  return options.shard ? "out/" + name + "/" + options.shard->FolderName() : "out/" + name;
+  const std::string folder = DefaultOutputFolder(name);
+  return options.shard ? folder + "/" + options.shard->FolderName() : folder;
 }
 
 /// Runs every configuration of `file`'s sweep (or, with `options.shard`, the shard's runs of it) with `run`

@@ -1,5 +1,6 @@
 #include "diagrams/planar/planar_config_schema.h"
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -17,6 +18,11 @@ void CheckPlanarCombination(const PlanarConfig& c, const std::string& source) {
   }
   const double ticks = c.duration_sec / c.control_period_sec;
   if (ticks > 1e8) throw ConfigError(source + ": duration_sec / control_period_sec must be <= 1e8 ticks");
+  if (std::llround(ticks) < 1) {
+    throw ConfigError(
+        source + ": key 'duration_sec' (" + FormatConfigReal(c.duration_sec) +
+        ") must be at least one control period (control_period_sec = " + FormatConfigReal(c.control_period_sec) + ")");
+  }
 }
 
 ConfigSchema<PlanarConfig> MakePlanarConfigSchema() {

@@ -41,6 +41,24 @@ TEST_F(CliTest, OutOfRangeOverrideIsAUsageErrorAndWritesNothing) {
   EXPECT_TRUE(Entries(out).empty());
 }
 
+TEST_F(CliTest, ADurationShorterThanOneControlPeriodIsAUsageErrorNamingTheKey) {
+  const Invocation r = Invoke({"run", "planar_single", "--set", "duration_sec=0.004"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("key 'duration_sec' (0.004) must be at least one control period (control_period_sec = 0.01)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(Entries(scratch_).empty());
+}
+
+TEST_F(CliTest, TheDefaultOutputFolderStaysInOutWhateverTheName) {
+  const Invocation r =
+      Invoke({"run", "planar_single", "--set", "duration_sec=0.05", "--set", "name=../escaped", "--quiet"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Entries(scratch_), (std::set<std::string>{"out"}));
+  EXPECT_EQ(Entries(scratch_ / "out"), (std::set<std::string>{"___escaped"}));
+  EXPECT_TRUE(fs::exists(scratch_ / "out" / "___escaped" / "summary.json"));
+}
+
 TEST_F(CliTest, UnknownKeyIsAUsageErrorListingTheValidKeys) {
   const Invocation r = Invoke({"run", "planar_table1", "--set", "nosuchkey=1", "--out", (scratch_ / "out").string()});
   EXPECT_EQ(r.exit_code, 2) << r.err;
