@@ -37,16 +37,11 @@ ScenarioDocument LoadDocument(const std::string& config, const std::vector<std::
     source = embedded->name;
     return ReadScenarioDocument(embedded->yaml, source, overrides);
   }
-  std::ifstream stream(config);
-  if (!stream) {
-    std::string names;
-    for (const auto& s : EmbeddedScenarios()) names += (names.empty() ? "" : ", ") + s.name;
-    throw ConfigError("'" + config + "' is neither a readable file nor a provided scenario (" + names + ")");
-  }
-  std::stringstream text;
-  text << stream.rdbuf();
+  std::string names;
+  for (const auto& s : EmbeddedScenarios()) names += (names.empty() ? "" : ", ") + s.name;
+  const std::string text = ReadScenarioFileText(config, names);
   source = config;
-  return ReadScenarioDocument(text.str(), source, overrides);
+  return ReadScenarioDocument(text, source, overrides);
 }
 
 std::string DescribeAllKeys() {

@@ -2,6 +2,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+#include <vector>
+
 #include "diagrams/config_error.h"
 
 namespace idlearn {
@@ -42,7 +47,12 @@ ScenarioDocument ReadScenarioDocument(const std::string& yaml_text, const std::s
                                       const std::vector<std::string>& overrides) {
   ScenarioDocument document;
   try {
-    Flatten(YAML::Load(yaml_text), "", source, document);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(yaml_text);
+    if (documents.size() > 1) {
+      throw ConfigError(source + ": holds " + std::to_string(documents.size()) +
+                        " YAML documents (separated by '---'); a scenario file is one document");
+    }
+    if (!documents.empty()) Flatten(documents.front(), "", source, document);
   } catch (const YAML::Exception& e) {
     throw ConfigError(source + ": not valid YAML: " + e.what());
   }
@@ -62,6 +72,35 @@ ScenarioDocument ReadScenarioDocument(const std::string& yaml_text, const std::s
     Flatten(value, key, "--set", document);
   }
   return document;
+}
+
+std::string ReadScenarioFileText(const std::string& path, const std::string& provided) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (error || !fs::exists(status)) {
+    throw ConfigError("'" + path + "' is neither a readable file nor a provided scenario (" + provided + ")");
+  }
+  if (!fs::is_regular_file(status)) {
+    const char* what = fs::is_directory(status) ? "a directory" : "not a regular file (a device, pipe or socket)";
+    throw ConfigError("'" + path + "' is " + what + "; a scenario is a YAML file or a provided name (" + provided +
+                      ")");
+  }
+  const auto bytes = static_cast<long long>(fs::file_size(path, error));
+  if (error) throw ConfigError("'" + path + "' cannot be read: " + error.message());
+  if (bytes > kMaxScenarioFileBytes) {
+    throw ConfigError("'" + path + "' is " + std::to_string(bytes) + " bytes; a scenario file may have at most " +
+                      std::to_string(kMaxScenarioFileBytes) + " bytes");
+  }
+  std::ifstream stream(path, std::ios::binary);
+  if (!stream) throw ConfigError("'" + path + "' cannot be opened for reading");
+  std::string text(static_cast<std::size_t>(bytes), '\0');
+  stream.read(text.data(), static_cast<std::streamsize>(bytes));
+  text.resize(static_cast<std::size_t>(stream.gcount()));
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+    throw ConfigError("'" + path + "' is empty; a scenario file holds at least `scenario: <kind>`");
+  }
+  return text;
 }
 
 }  // namespace idlearn

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "diagrams/cli/embedded_scenarios.h"
@@ -57,6 +58,35 @@ TEST_F(CliTest, TheDefaultOutputFolderStaysInOutWhateverTheName) {
   EXPECT_EQ(Entries(scratch_), (std::set<std::string>{"out"}));
   EXPECT_EQ(Entries(scratch_ / "out"), (std::set<std::string>{"___escaped"}));
   EXPECT_TRUE(fs::exists(scratch_ / "out" / "___escaped" / "summary.json"));
+}
+
+TEST_F(CliTest, ConfigsThatAreNotOneSmallYamlFileAreUsageErrorsNamingTheFile) {
+  const fs::path folder = scratch_ / "a_folder";
+  fs::create_directories(folder);
+  const fs::path empty = scratch_ / "empty.yaml";
+  std::ofstream(empty) << "  \n\n";
+  const fs::path two = scratch_ / "two.yaml";
+  std::ofstream(two) << "scenario: planar\nseed: 1\n---\nlearning_rate: .nan\n";
+  const fs::path big = scratch_ / "big.yaml";
+  {
+    std::ofstream stream(big);
+    stream << "scenario: planar\n";
+    for (int i = 0; i < 70000; ++i) stream << "# padding line " << i << "\n";
+  }
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {folder.string(), "is a directory"},
+      {"/dev/zero", "not a regular file"},
+      {empty.string(), "is empty"},
+      {two.string(), "holds 2 YAML documents"},
+      {big.string(), "a scenario file may have at most 1048576 bytes"},
+  };
+  for (const auto& [config, expected] : cases) {
+    const Invocation r = Invoke({"run", config, "--out", (scratch_ / "out").string()});
+    EXPECT_EQ(r.exit_code, 2) << config << ": " << r.err;
+    EXPECT_NE(r.err.find(config), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(scratch_ / "out")) << config;
+  }
 }
 
 TEST_F(CliTest, UnknownKeyIsAUsageErrorListingTheValidKeys) {
