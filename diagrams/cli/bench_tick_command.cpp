@@ -172,6 +172,21 @@ int RunBench(const BenchTarget& target, const std::string& name, std::int64_t ti
   return 0;
 }
 
+/// Times the diagram of `config`'s scenario (a KukaScenario or a PlanarScenario, which share this shape).
+template <class Scenario, class Config>
+int BenchFirstRun(const Config& config, const std::string& name, const std::string& kind, std::int64_t ticks,
+                  std::ostream& out) {
+  const Scenario scenario(config);
+  BenchTarget target;
+  target.kind = kind;
+  target.variant = VariantName(config.variant);
+  target.duration_sec = config.duration_sec;
+  target.diagram = &scenario.diagram();
+  target.options.integrator = config.integrator;
+  target.set_initial_conditions = [&scenario](Context& context) { scenario.SetInitialConditions(context); };
+  return RunBench(target, name, ticks, out);
+}
+
 }  // namespace
 
 CLI::App* AddBenchTickCommand(CLI::App& app, BenchTickRequest& request) {
@@ -197,29 +212,15 @@ int RunBenchTickCommand(const ScenarioDocument& document, const std::string& sou
                                             BenchTickRequest::kMinTicks, BenchTickRequest::kMaxTicks));
   }
   const ScenarioKind& kind = ScenarioKindOf(document, source);
-  BenchTarget target;
-  target.kind = kind.name;
   if (kind.name == "kuka") {
     const KukaScenarioFile file = LoadKukaScenarioFile(document, source);
-    const KukaConfig config = ExpandSweep(KukaConfigSchema(), file).front();
-    const KukaScenario scenario(config);
-    target.variant = VariantName(config.variant);
-    target.duration_sec = config.duration_sec;
-    target.diagram = &scenario.diagram();
-    target.options.integrator = config.integrator;
-    target.set_initial_conditions = [&scenario](Context& context) { scenario.SetInitialConditions(context); };
-    return RunBench(target, file.name, request.ticks, out);
+    return BenchFirstRun<KukaScenario>(ExpandSweep(KukaConfigSchema(), file).front(), file.name, kind.name,
+                                       request.ticks, out);
   }
   if (kind.name == "planar") {
     const PlanarScenarioFile file = LoadPlanarScenarioFile(document, source);
-    const PlanarConfig config = ExpandSweep(PlanarConfigSchema(), file).front();
-    const PlanarScenario scenario(config);
-    target.variant = VariantName(config.variant);
-    target.duration_sec = config.duration_sec;
-    target.diagram = &scenario.diagram();
-    target.options.integrator = config.integrator;
-    target.set_initial_conditions = [&scenario](Context& context) { scenario.SetInitialConditions(context); };
-    return RunBench(target, file.name, request.ticks, out);
+    return BenchFirstRun<PlanarScenario>(ExpandSweep(PlanarConfigSchema(), file).front(), file.name, kind.name,
+                                         request.ticks, out);
   }
   throw ConfigError(source + ": bench-tick times scenarios of kind kuka or planar, this one is of kind '" + kind.name +
                     "'");
