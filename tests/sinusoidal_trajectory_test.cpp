@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -140,6 +141,22 @@ TEST(SinusoidalTrajectoryTest, RejectsInvalidTerms) {
                std::invalid_argument);
   EXPECT_THROW(SinusoidalTrajectory(Eigen::VectorXd(0), std::vector<Term>{}), std::invalid_argument);
   EXPECT_THROW(SinusoidalTrajectory(Eigen::Vector2d(0.0, nan), std::vector<Term>{}), std::invalid_argument);
+}
+
+TEST(SinusoidalTrajectoryTest, AnHourOfTicksLaterTheFigureEightIsWhereItWas) {
+  // Long runs: the Simulator's time is tick * period (never an accumulated sum); after 720 laps of the
+  // 5 s figure eight (3600 s at 100 Hz) the reference must equal the first lap's at the same tick of the lap.
+  const SinusoidalTrajectory eight = SinusoidalTrajectory::PlanarFigureEight();
+  constexpr double kPeriodSec = 0.01;
+  constexpr std::int64_t kTicksPerLap = 500;
+  Eigen::VectorXd q(2), qdot(2), qdd(2), q_first(2), qdot_first(2), qdd_first(2);
+  for (std::int64_t tick = 360000 - kTicksPerLap; tick <= 360000; tick += 7) {
+    eight.Evaluate(static_cast<double>(tick) * kPeriodSec, q, qdot, qdd);
+    eight.Evaluate(static_cast<double>(tick % kTicksPerLap) * kPeriodSec, q_first, qdot_first, qdd_first);
+    EXPECT_LT((q - q_first).cwiseAbs().maxCoeff(), 1e-11) << "tick " << tick;
+    EXPECT_LT((qdot - qdot_first).cwiseAbs().maxCoeff(), 1e-11) << "tick " << tick;
+    EXPECT_LT((qdd - qdd_first).cwiseAbs().maxCoeff(), 1e-11) << "tick " << tick;
+  }
 }
 
 }  // namespace
