@@ -27,6 +27,7 @@ struct GpWorkspace final : BlockWorkspace {
         target(num_joints),
         model_torque(num_joints),
         step_outcome(num_joints, 0),
+        jitter_matched(num_joints, 0),
         jitter_recoveries(num_joints, 0) {
     for (int j = 0; j < num_joints; ++j) gps.emplace_back(capacity);
   }
@@ -41,6 +42,7 @@ struct GpWorkspace final : BlockWorkspace {
   Eigen::VectorXd target;
   Eigen::VectorXd model_torque;
   std::vector<int> step_outcome;                // per joint at this update: 0 no step, 1 accepted, -1 rejected
+  std::vector<int> jitter_matched;              // per joint at this update: 1 if the step's comparison matched jitters
   std::vector<std::int64_t> jitter_recoveries;  // per joint at this update
   std::unique_ptr<BlockWorkspace> model;
   std::unique_ptr<WorkerPool> pool;  // null: the joints are fitted on the calling thread
@@ -133,6 +135,7 @@ GaussianProcessErrorModel::GaussianProcessErrorModel(std::shared_ptr<const Inver
   jitter_recoveries_ = DeclareDiscreteState("jitter_recoveries", Eigen::VectorXd::Zero(1));
   accepted_updates_ = DeclareDiscreteState("accepted_hyperparameter_updates", Eigen::VectorXd::Zero(1));
   rejected_updates_ = DeclareDiscreteState("rejected_hyperparameter_updates", Eigen::VectorXd::Zero(1));
+  jitter_matched_comparisons_ = DeclareDiscreteState("jitter_matched_comparisons", Eigen::VectorXd::Zero(1));
   fit_updates_ = DeclareDiscreteState("fit_updates", Eigen::VectorXd::Zero(1));
   DeclarePeriodicUpdate(period_sec, &GaussianProcessErrorModel::Update);
 }
@@ -229,10 +232,12 @@ void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValu
       const std::int64_t jitter_before = gp.jitter_recoveries();
       const auto window_targets = targets.col(k).head(count);
       ws.step_outcome[k] = 0;
+      ws.jitter_matched[k] = 0;
       if (TakesHyperparameterStep(update, k)) {
         const HyperparameterUpdateResult result = UpdateSmoothedHyperparameters(
             distances, window_targets, params_.hyperparameters, &smoothed, &gp, changed_point);
         if (params_.hyperparameters.gradient_steps > 0) ws.step_outcome[k] = result.accepted ? 1 : -1;
+        ws.jitter_matched[k] = result.jitter_matched ? 1 : 0;
       } else if (changed_point >= 0) {
         gp.FitChangedPoint(distances, window_targets, smoothed, changed_point);
       } else {
@@ -251,6 +256,7 @@ void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValu
     for (int k = 0; k < j; ++k) {
       next.get(jitter_recoveries_)[0] += static_cast<double>(ws.jitter_recoveries[k]);
       if (ws.step_outcome[k] != 0) next.get(ws.step_outcome[k] > 0 ? accepted_updates_ : rejected_updates_)[0] += 1.0;
+      next.get(jitter_matched_comparisons_)[0] += static_cast<double>(ws.jitter_matched[k]);
     }
   }
 
@@ -270,6 +276,9 @@ std::int64_t GaussianProcessErrorModel::RejectedSamples(const Context& context) 
 }
 std::int64_t GaussianProcessErrorModel::JitterRecoveries(const Context& context) const {
   return static_cast<std::int64_t>(context.discrete_state(*this, jitter_recoveries_)[0]);
+}
+std::int64_t GaussianProcessErrorModel::JitterMatchedComparisons(const Context& context) const {
+  return static_cast<std::int64_t>(context.discrete_state(*this, jitter_matched_comparisons_)[0]);
 }
 std::int64_t GaussianProcessErrorModel::AcceptedUpdates(const Context& context) const {
   return static_cast<std::int64_t>(context.discrete_state(*this, accepted_updates_)[0]);

@@ -31,7 +31,9 @@ namespace idlearn {
 /// whose newest point is from tick k-2.
 ///
 /// A point with a non-finite value is rejected and counted (RejectedSamples), never ingested; a kernel
-/// matrix that needs diagonal jitter to factorise is counted (JitterRecoveries).
+/// matrix that needs diagonal jitter (it does not factorise, or is numerically singular) is counted
+/// (JitterRecoveries), and so is a hyperparameter step whose likelihood comparison had to evaluate one
+/// side again at the other's jitter (JitterMatchedComparisons).
 ///
 /// Cost per update with N points: the paper's algorithm takes, per joint, an O(N^2) update of the fit at
 /// theta_s for the slid window, the gradient (K^-1, N^3 / 3 multiply-adds) and the candidate's
@@ -66,6 +68,9 @@ class GaussianProcessErrorModel final : public Block {
 
   std::int64_t RejectedSamples(const Context& context) const;
   std::int64_t JitterRecoveries(const Context& context) const;
+  /// Hyperparameter steps whose fits at theta_s and at the candidate had different jitters, so that the
+  /// likelihoods were compared at the larger one (HyperparameterUpdateResult::jitter_matched).
+  std::int64_t JitterMatchedComparisons(const Context& context) const;
   /// Hyperparameter updates accepted / rejected by the log-likelihood rule so far.
   std::int64_t AcceptedUpdates(const Context& context) const;
   std::int64_t RejectedUpdates(const Context& context) const;
@@ -100,6 +105,7 @@ class GaussianProcessErrorModel final : public Block {
   DiscreteStateIndex rejected_samples_;                           // non-finite points not ingested
   DiscreteStateIndex jitter_recoveries_;
   DiscreteStateIndex accepted_updates_, rejected_updates_;  // hyperparameter steps by the likelihood rule
+  DiscreteStateIndex jitter_matched_comparisons_;           // steps compared at a common jitter
   DiscreteStateIndex fit_updates_;                          // updates that refitted the window so far
 };
 

@@ -81,7 +81,9 @@ HyperparameterUpdateResult UpdateSmoothedHyperparameters(const Eigen::Ref<const 
     return result;
   }
   const double before = gp->log_marginal_likelihood();
+  const double start_jitter = gp->jitter();
   result.log_likelihood_before = result.log_likelihood_after = before;
+  result.comparison_jitter = start_jitter;
   if (settings.gradient_steps == 0) return result;
   gp->SaveCheckpoint();
 
@@ -117,7 +119,18 @@ HyperparameterUpdateResult UpdateSmoothedHyperparameters(const Eigen::Ref<const 
   if (!Equal(result.candidate, start)) {
     const bool fitted = gp->Fit(squared_distances, targets, result.candidate);
     result.log_likelihood_after = fitted ? gp->log_marginal_likelihood() : kMinusInfinity;
-    accepted = fitted && result.log_likelihood_after > before;
+    const double candidate_jitter = fitted ? gp->jitter() : start_jitter;
+    if (candidate_jitter != start_jitter) {
+      // Compare at the same jitter: the fit with less is evaluated again with the larger.
+      result.jitter_matched = true;
+      if (candidate_jitter > start_jitter) {
+        result.comparison_jitter = candidate_jitter;
+        result.log_likelihood_before = gp->CheckpointLogMarginalLikelihoodWithJitter(targets, candidate_jitter);
+      } else {
+        result.log_likelihood_after = gp->LogMarginalLikelihoodWithJitter(targets, start_jitter);
+      }
+    }
+    accepted = fitted && result.log_likelihood_after > result.log_likelihood_before;
   }
   if (accepted) {
     *smoothed = result.candidate;

@@ -29,12 +29,20 @@ struct HyperparameterUpdateSettings {
 
 /// Outcome of one UpdateSmoothedHyperparameters call.
 struct HyperparameterUpdateResult {
-  bool accepted = false;  ///< The candidate became the new smoothed hyperparameters.
-  /// log p(y | X, theta_s) at the (clamped) incoming smoothed hyperparameters; -infinity if that fit failed.
+  bool accepted = false;  ///< The candidate became the new smoothed hyperparameters: after > before.
+  /// log p(y | X, theta_s) at the (clamped) incoming smoothed hyperparameters, with comparison_jitter on
+  /// the diagonal; -infinity if that fit failed.
   double log_likelihood_before = 0.0;
-  /// log p(y | X, candidate); equals log_likelihood_before if no candidate was formed (gradient_steps == 0
-  /// or the candidate equals theta_s), -infinity if the candidate's fit failed.
+  /// log p(y | X, candidate) with comparison_jitter on the diagonal; equals log_likelihood_before if no
+  /// candidate was formed (gradient_steps == 0 or the candidate equals theta_s), -infinity if the
+  /// candidate's fit failed.
   double log_likelihood_after = 0.0;
+  /// The diagonal jitter both likelihoods were evaluated with: the larger of the two fits' own jitters
+  /// (SquaredExponentialGp::jitter(); 0 unless a kernel matrix was numerically singular).
+  double comparison_jitter = 0.0;
+  /// The fits at theta_s and at the candidate had different jitters, so the one with less was evaluated
+  /// again with the other's (SquaredExponentialGp::LogMarginalLikelihoodWithJitter) for the comparison.
+  bool jitter_matched = false;
   /// (1 - epsilon) theta_s + epsilon theta, componentwise in the natural parameters.
   GpHyperparameters candidate{0.0, 0.0, 0.0};
   /// A gradient was not finite (e.g. overflowing alpha_i alpha_j): the ascent stopped before that step, and
@@ -52,9 +60,13 @@ void ValidateHyperparameterUpdateSettings(const HyperparameterUpdateSettings& se
 ///     log theta <- log theta + clip(step_size * grad log p(y | X, theta) / n, +-kMaxLogStep), clamped to
 ///     the bounds, refitting between steps; a non-finite gradient ends the ascent where it is;
 ///  3. candidate = (1 - epsilon) theta_s + epsilon theta; fit at the candidate -> L1;
-///  4. if L1 > L0, *smoothed = candidate, otherwise *smoothed keeps the clamped theta_s.
-/// On return `gp` holds the fit at the returned *smoothed (restored from a checkpoint on rejection, no
-/// refit), or is empty (size() == 0) if even the fit at theta_s failed. Any checkpoint of `gp` is
+///  4. if L1 > L0, *smoothed = candidate, otherwise *smoothed keeps the clamped theta_s. L0 and L1 are
+///     compared at the same diagonal jitter: if the two fits needed different jitter (a numerically
+///     singular kernel matrix, see SquaredExponentialGp::Fit), the one with less is evaluated again with
+///     the larger (one extra factorisation, no exponentials; result.jitter_matched). A likelihood that
+///     rose only because one side had more jitter is thus never mistaken for an improvement.
+/// On return `gp` holds the fit at the returned *smoothed with its own jitter (restored from a checkpoint on
+/// rejection, no refit), or is empty (size() == 0) if even the fit at theta_s failed. Any checkpoint of `gp` is
 /// discarded. If `changed_point` >= 0, the window differs from that of gp's current fit in this point
 /// only (see SquaredExponentialGp::FitChangedPoint), and step 1 updates that fit in O(n^2). No heap
 /// allocation. Throws std::invalid_argument for invalid settings, null pointers, or the argument errors

@@ -15,6 +15,11 @@ constexpr double kLogTwoPi = 1.8378770664093454835606594728112;  // log(2 pi)
 constexpr double kInitialRelativeJitter = 1e-10;                 // times trace(K) / n
 constexpr double kJitterGrowth = 10.0;
 constexpr int kJitterAttempts = 7;  // 1e-10 ... 1e-4 times trace(K) / n
+/// Smallest accepted min_i L_ii / max_i L_ii of a factor, sqrt(1e-11): its square is the smallest accepted
+/// pivot ratio, 1e-11. The pivots L_ii^2 lie in [lambda_min(K), lambda_max(K)], so a factor below it has
+/// cond_2(K) > 1e11. The first jitter, 1e-10 trace(K) / n, lifts the ratio of a constant-diagonal K to at
+/// least 1e-10, ten times the bound.
+constexpr double kMinFactorDiagonalRatio = 3.1622776601683795e-06;
 
 bool SameHyperparameters(const GpHyperparameters& a, const GpHyperparameters& b) {
   return a.noise_std == b.noise_std && a.signal_std == b.signal_std && a.length_scale == b.length_scale;
@@ -39,6 +44,19 @@ bool CholeskyInPlace(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Index first = 0) {
     a.col(j).tail(below - 1) *= 1.0 / diagonal;
   }
   return true;
+}
+
+/// The singularity test of a factorised K (O(n), the diagonal of L only): false if
+/// (min_i L_ii / max_i L_ii)^2 < 1e-11, i.e. K is numerically singular although it factorised (its
+/// smallest pivots are at the level of rounding, e.g. duplicate inputs at tiny noise or a huge length scale).
+bool FactorIsWellConditioned(const Eigen::Ref<const Eigen::MatrixXd>& factor) {
+  double smallest = factor(0, 0);
+  double largest = factor(0, 0);
+  for (Eigen::Index j = 1; j < factor.rows(); ++j) {
+    smallest = std::min(smallest, factor(j, j));
+    largest = std::max(largest, factor(j, j));
+  }
+  return smallest >= kMinFactorDiagonalRatio * largest;
 }
 
 std::string Dimensions(Eigen::Index rows, Eigen::Index cols) {
@@ -138,12 +156,13 @@ Eigen::Index SquaredExponentialGp::RefreshKernelExp(const Eigen::Ref<const Eigen
   return first_row;
 }
 
-void SquaredExponentialGp::FormKernel(Eigen::Index n, double jitter, Eigen::Index first, FitSlot& slot) {
+void SquaredExponentialGp::FormKernel(Eigen::Index n, double jitter, Eigen::Index first, const FitSlot& slot,
+                                      Eigen::MatrixXd& out) {
   const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
   const double diagonal = slot.theta.noise_std * slot.theta.noise_std + jitter;
   for (Eigen::Index j = first; j < n; ++j) {
     const double* exps = slot.kernel_exp.col(j).data();
-    double* kernel = slot.factor.col(j).data();
+    double* kernel = out.col(j).data();
     for (Eigen::Index i = j; i < n; ++i) kernel[i] = signal_variance * exps[i];
     kernel[j] += diagonal;
   }
@@ -197,17 +216,20 @@ bool SquaredExponentialGp::Fit(const Eigen::Ref<const Eigen::MatrixXd>& squared_
     // `first` on (the columns left of it are those of the reused factor).
     if (first < n) {
       FactorRow(first, slot);
-      FormKernel(n, 0.0, first, slot);
-      factorised = CholeskyInPlace(factor, first);
+      FormKernel(n, 0.0, first, slot, slot.factor);
+      factorised = CholeskyInPlace(factor, first) && FactorIsWellConditioned(factor);
     } else {
-      factorised = true;  // K unchanged
+      factorised = true;  // K unchanged (the reused fit passed the singularity test)
     }
   }
   // Columns kept from the previous factor keep its count of O(n^2) updates; a full factorisation resets it.
   const bool partial = factorised;
+  bool ill_conditioned = false;  // factorised, but numerically singular
   if (!factorised) {
-    FormKernel(n, 0.0, 0, slot);
-    factorised = CholeskyInPlace(factor);
+    FormKernel(n, 0.0, 0, slot, slot.factor);
+    const bool plain = CholeskyInPlace(factor);
+    factorised = plain && FactorIsWellConditioned(factor);
+    ill_conditioned = plain && !factorised;
   }
   if (!factorised) {
     // trace(K) / n of the un-jittered kernel sets the jitter scale.
@@ -217,13 +239,14 @@ bool SquaredExponentialGp::Fit(const Eigen::Ref<const Eigen::MatrixXd>& squared_
                                  theta.noise_std * theta.noise_std;
     jitter = kInitialRelativeJitter * mean_diagonal;
     for (int attempt = 0; attempt < kJitterAttempts; ++attempt) {
-      FormKernel(n, jitter, 0, slot);
-      factorised = CholeskyInPlace(factor);
+      FormKernel(n, jitter, 0, slot, slot.factor);
+      factorised = CholeskyInPlace(factor) && FactorIsWellConditioned(factor);
       if (factorised) break;
       jitter *= kJitterGrowth;
     }
     if (!factorised) return false;
     ++jitter_recoveries_;
+    if (ill_conditioned) ++ill_conditioned_recoveries_;
   }
 
   if (!partial) slot.updates_since_factorisation = 0;
@@ -323,8 +346,9 @@ bool SquaredExponentialGp::FitChangedPoint(const Eigen::Ref<const Eigen::MatrixX
   slot.size = 0;
   slot.log_marginal_likelihood = -std::numeric_limits<double>::infinity();
 
-  if (!UpdateFactorForChangedPoint(n, s, slot)) {
-    // A full factorisation (with jitter if needed); the exponentials are current, so Fit only compares D.
+  if (!UpdateFactorForChangedPoint(n, s, slot) || !FactorIsWellConditioned(slot.factor.topLeftCorner(n, n))) {
+    // A full factorisation (with jitter if needed, by the same rule as a fresh fit); the exponentials are
+    // current, so Fit only compares D.
     return Fit(squared_distances, targets, theta);
   }
   ++slot.updates_since_factorisation;
@@ -350,6 +374,47 @@ bool SquaredExponentialGp::FinishFit(const Eigen::Ref<const Eigen::VectorXd>& ta
   slot.log_marginal_likelihood = log_likelihood;
   slot.size = static_cast<int>(n);
   return true;
+}
+
+double SquaredExponentialGp::LogLikelihoodWithJitter(const FitSlot& slot,
+                                                     const Eigen::Ref<const Eigen::VectorXd>& targets, double jitter,
+                                                     const char* caller) {
+  const Eigen::Index n = slot.size;
+  if (n == 0) throw std::logic_error(std::string("SquaredExponentialGp::") + caller + ": no successful fit");
+  if (targets.size() != n) {
+    throw std::invalid_argument(std::string("SquaredExponentialGp::") + caller + ": expected " + std::to_string(n) +
+                                " targets, got " + std::to_string(targets.size()));
+  }
+  if (!(jitter >= 0.0) || !std::isfinite(jitter)) {
+    throw std::invalid_argument(std::string("SquaredExponentialGp::") + caller +
+                                ": jitter must be finite and >= 0, got " + std::to_string(jitter));
+  }
+  if (jitter == slot.jitter) return slot.log_marginal_likelihood;
+  // The fit's kernel (its exponentials are current) with the other jitter, factorised in scratch.
+  FormKernel(n, jitter, 0, slot, inverse_);
+  auto factor = inverse_.topLeftCorner(n, n);
+  if (!CholeskyInPlace(factor)) return -std::numeric_limits<double>::infinity();
+  auto alpha = scratch_.head(n);
+  alpha = targets;
+  const auto lower = factor.triangularView<Eigen::Lower>();
+  lower.solveInPlace(alpha);
+  lower.transpose().solveInPlace(alpha);
+  const double log_likelihood =
+      -0.5 * targets.dot(alpha) - factor.diagonal().array().log().sum() - 0.5 * static_cast<double>(n) * kLogTwoPi;
+  return std::isfinite(log_likelihood) ? log_likelihood : -std::numeric_limits<double>::infinity();
+}
+
+double SquaredExponentialGp::LogMarginalLikelihoodWithJitter(const Eigen::Ref<const Eigen::VectorXd>& targets,
+                                                             double jitter) {
+  return LogLikelihoodWithJitter(Current(), targets, jitter, "LogMarginalLikelihoodWithJitter");
+}
+
+double SquaredExponentialGp::CheckpointLogMarginalLikelihoodWithJitter(const Eigen::Ref<const Eigen::VectorXd>& targets,
+                                                                       double jitter) {
+  if (checkpoint_ < 0) {
+    throw std::logic_error("SquaredExponentialGp::CheckpointLogMarginalLikelihoodWithJitter: no checkpoint saved");
+  }
+  return LogLikelihoodWithJitter(slots_[checkpoint_], targets, jitter, "CheckpointLogMarginalLikelihoodWithJitter");
 }
 
 Eigen::Vector3d SquaredExponentialGp::LogLikelihoodGradient() {

@@ -48,9 +48,12 @@ class SquaredExponentialGp {
   /// theta (without jitter) and K changed only in one row/column s and below it (a sliding data window
   /// replacing point s, or a point appended), the factor's columns left of s are kept and only row s and
   /// the columns from s on are factorised (on average half the work; none if D is unchanged).
-  /// If the factorisation fails (K numerically singular, e.g. duplicate inputs with tiny noise), it is
-  /// retried with diagonal jitter 1e-10 * trace(K) / n, growing x10 per attempt up to 1e-4 * trace(K) / n;
-  /// each fit that succeeds only thanks to jitter increments jitter_recoveries().
+  /// If the factorisation fails, or succeeds with a factor that shows K to be numerically singular
+  /// ((min_i L_ii / max_i L_ii)^2, the pivot ratio, below 1e-11, which implies cond_2(K) > 1e11: e.g.
+  /// duplicate or nearly duplicate inputs with tiny noise, or a huge length scale; an O(n) test of the
+  /// diagonal of L, see docs/performance.md), it is retried with diagonal jitter 1e-10 * trace(K) / n, growing x10 per
+  /// attempt up to 1e-4 * trace(K) / n until a factor passes the same test; each fit that succeeds only thanks to
+  /// jitter increments jitter_recoveries() (and ill_conditioned_recoveries() if the plain factorisation had succeeded).
   /// Returns false (and leaves size() == 0, i.e. the prior) if every attempt fails or the inputs are not
   /// finite. Throws std::invalid_argument if n < 1, n > capacity(), D is not n x n, or a hyperparameter
   /// is not finite and > 0.
@@ -64,11 +67,22 @@ class SquaredExponentialGp {
   /// row `changed_point` by forward substitution, the block below it by one rank-1 update and one rank-1
   /// downdate. Falls back to Fit (same result up to rounding) when the update does not apply: no current
   /// fit, a checkpoint saved, other hyperparameters, a jittered fit, a downdate that loses positive
-  /// definiteness, or after `capacity()` consecutive updates (a fresh factorisation bounds the rounding
-  /// that updates accumulate). Returns and throws as Fit.
+  /// definiteness, an updated factor that fails Fit's singularity test (so that Fit adds the jitter a fresh
+  /// fit would), or after `capacity()` consecutive updates (a fresh factorisation bounds the rounding that
+  /// updates accumulate). Returns and throws as Fit.
   bool FitChangedPoint(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances,
                        const Eigen::Ref<const Eigen::VectorXd>& targets, const GpHyperparameters& theta,
                        Eigen::Index changed_point);
+
+  /// log p(y | X, theta) of the current fit's points and hyperparameters with diagonal jitter `jitter`
+  /// (>= 0) in place of jitter(), so that two fits can be compared at the same jitter: the fit's kernel
+  /// (no exponentials) plus jitter, factorised in scratch (n^3 / 6) and solved; the fit is unchanged.
+  /// `targets` must be the fit's targets. Returns log_marginal_likelihood() if jitter == jitter(),
+  /// -infinity if K + jitter I does not factorise. Throws std::logic_error if size() == 0 and
+  /// std::invalid_argument if targets.size() != size() or jitter is negative or not finite.
+  double LogMarginalLikelihoodWithJitter(const Eigen::Ref<const Eigen::VectorXd>& targets, double jitter);
+  /// LogMarginalLikelihoodWithJitter of the checkpointed fit (throws std::logic_error without a checkpoint).
+  double CheckpointLogMarginalLikelihoodWithJitter(const Eigen::Ref<const Eigen::VectorXd>& targets, double jitter);
 
   /// Gradient of log p(y | X, theta) of the current fit with respect to
   /// (log sigma_y, log sigma_f, log lambda): 1/2 tr((alpha alpha^T - K^-1) dK/dphi) with
@@ -112,7 +126,8 @@ class SquaredExponentialGp {
   }
   /// Hyperparameters of the current fit (or of the last attempted fit if it failed).
   const GpHyperparameters& hyperparameters() const { return Current().theta; }
-  /// Diagonal jitter added to K in the current fit (0 unless the plain factorisation failed).
+  /// Diagonal jitter added to K in the current fit (0 unless the plain factorisation failed or was
+  /// numerically singular).
   double jitter() const { return Current().jitter; }
   /// Number of training points of the current fit; 0 before the first fit and after a failed one.
   int size() const { return Current().size; }
@@ -120,6 +135,8 @@ class SquaredExponentialGp {
   int capacity() const { return capacity_; }
   /// Number of fits since construction that needed diagonal jitter to succeed.
   std::int64_t jitter_recoveries() const { return jitter_recoveries_; }
+  /// Number of those fits whose plain factorisation succeeded but failed the singularity test.
+  std::int64_t ill_conditioned_recoveries() const { return ill_conditioned_recoveries_; }
   /// Number of FitChangedPoint calls since construction that updated the factor in O(n^2).
   std::int64_t factor_updates() const { return factor_updates_; }
 
@@ -146,8 +163,8 @@ class SquaredExponentialGp {
   /// of the slot's factor for its first `reusable_size` points: n if K is unchanged, 0 for a full one.
   Eigen::Index RefreshKernelExp(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances, Eigen::Index reusable_size,
                                 FitSlot& slot);
-  /// Writes K + jitter I (lower triangle, columns >= first) of the first n points into slot.factor.
-  void FormKernel(Eigen::Index n, double jitter, Eigen::Index first, FitSlot& slot);
+  /// Writes K + jitter I (lower triangle, columns >= first) of the slot's first n points into `out`.
+  static void FormKernel(Eigen::Index n, double jitter, Eigen::Index first, const FitSlot& slot, Eigen::MatrixXd& out);
   /// Checks Fit's arguments (throws std::invalid_argument).
   void CheckFitArguments(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances,
                          const Eigen::Ref<const Eigen::VectorXd>& targets, const GpHyperparameters& theta) const;
@@ -157,6 +174,9 @@ class SquaredExponentialGp {
   /// Replaces point s of the slot's factor of n points (see FitChangedPoint). Returns false if the update
   /// loses positive definiteness (the factor is then unspecified).
   bool UpdateFactorForChangedPoint(Eigen::Index n, Eigen::Index s, FitSlot& slot);
+  /// LogMarginalLikelihoodWithJitter of `slot` (`caller` names the public method in errors).
+  double LogLikelihoodWithJitter(const FitSlot& slot, const Eigen::Ref<const Eigen::VectorXd>& targets, double jitter,
+                                 const char* caller);
   /// alpha, y^T alpha and the log likelihood from the slot's factor; sets size on success.
   bool FinishFit(const Eigen::Ref<const Eigen::VectorXd>& targets, double jitter, FitSlot& slot);
 
@@ -164,11 +184,12 @@ class SquaredExponentialGp {
   std::array<FitSlot, 2> slots_;
   int current_ = 0;
   int checkpoint_ = -1;
-  Eigen::MatrixXd inverse_;           ///< Scratch: L^-1, then K^-1 (lower triangles).
-  Eigen::VectorXd scratch_;           ///< Scratch: L^-1 k_*, a row of L.
+  Eigen::MatrixXd inverse_;           ///< Scratch: K^-1; a factor at another jitter.
+  Eigen::VectorXd scratch_;           ///< Scratch: L^-1 k_*, a row of L, alpha at another jitter.
   Eigen::VectorXd old_column_;        ///< Scratch of a factor update: the replaced column below the point.
   Eigen::VectorXi last_changed_row_;  ///< Scratch of RefreshKernelExp: per column, last row of K that changed.
   std::int64_t jitter_recoveries_ = 0;
+  std::int64_t ill_conditioned_recoveries_ = 0;
   std::int64_t factor_updates_ = 0;
 };
 

@@ -39,12 +39,13 @@ const Eigen::Vector2d kInertia(2.5, 1.5);
 struct Script {
   std::set<std::int64_t> nan_actual_ticks;  // qdd_actual is NaN at these ticks
   std::int64_t perturbed_tau_tick = -1;     // tau is changed at this tick only
+  bool constant_inputs = false;             // q, qdot and qdd_actual as at tick 0: every point the same input
   Eigen::VectorXd Q(std::int64_t k) const {
-    const double t = static_cast<double>(k);
+    const double t = constant_inputs ? 0.0 : static_cast<double>(k);
     return Eigen::Vector2d(0.5 * std::sin(0.31 * t), 0.4 * std::cos(0.23 * t));
   }
   Eigen::VectorXd Qdot(std::int64_t k) const {
-    const double t = static_cast<double>(k);
+    const double t = constant_inputs ? 0.0 : static_cast<double>(k);
     return Eigen::Vector2d(0.8 * std::cos(0.31 * t), -0.3 * std::sin(0.23 * t));
   }
   Eigen::VectorXd QddDesired(std::int64_t k) const {
@@ -52,7 +53,7 @@ struct Script {
     return Eigen::Vector2d(-0.2 * std::sin(0.17 * t), 0.3 * std::cos(0.11 * t));
   }
   Eigen::VectorXd QddActual(std::int64_t k) const {
-    const double t = static_cast<double>(k);
+    const double t = constant_inputs ? 0.0 : static_cast<double>(k);
     if (nan_actual_ticks.count(k)) return Eigen::Vector2d(0.1, std::numeric_limits<double>::quiet_NaN());
     return Eigen::Vector2d(0.25 * std::sin(0.19 * t + 0.3), -0.35 * std::cos(0.13 * t));
   }
@@ -100,7 +101,7 @@ struct Record {
   std::vector<int> window_count;                      // after the updates of ticks < k
   std::vector<std::vector<GpHyperparameters>> theta;  // per joint, after the updates of ticks < k
   int final_window_count = 0;
-  std::int64_t rejected_samples = 0, accepted_updates = 0, rejected_updates = 0, jitter = 0;
+  std::int64_t rejected_samples = 0, accepted_updates = 0, rejected_updates = 0, jitter = 0, jitter_matched = 0;
   std::vector<GpHyperparameters> final_theta;
 };
 
@@ -128,6 +129,7 @@ Record RunGp(const Script& script, const GaussianProcessErrorModel::Params& para
   record.accepted_updates = gp.AcceptedUpdates(c);
   record.rejected_updates = gp.RejectedUpdates(c);
   record.jitter = gp.JitterRecoveries(c);
+  record.jitter_matched = gp.JitterMatchedComparisons(c);
   record.final_theta = {gp.Hyperparameters(c, 0), gp.Hyperparameters(c, 1)};
   return record;
 }
@@ -297,6 +299,27 @@ TEST(GaussianProcessErrorModelTest, HyperparameterUpdatesStayInBoundsAndAreCount
   EXPECT_EQ(record.rejected_samples, 1);
 }
 
+TEST(GaussianProcessErrorModelTest, SingularWindowsAreJitteredAndTheirComparisonsCounted) {
+  // Every point has the same input and its own target, at (sigma_y, sigma_f) = (1e-4, 1e3): K is numerically
+  // singular, so every fit is jittered, and a step that changes sigma_f or sigma_y changes the jitter
+  // (1e-10 trace(K) / n), so its likelihoods are compared at the larger one and counted.
+  GaussianProcessErrorModel::Params params = SmallWindow();
+  params.hyperparameters.gradient_steps = 1;
+  params.hyperparameters.smoothing = 0.5;
+  params.hyperparameters.lower.noise_std = 1e-4;
+  params.initial = GpHyperparameters{1e-4, 1e3, 1.0};
+  Script script;
+  script.constant_inputs = true;
+  constexpr int kTicks = 30;
+  const Record record = RunGp(script, params, kTicks);
+  const std::int64_t steps = record.accepted_updates + record.rejected_updates;
+  EXPECT_EQ(steps, static_cast<std::int64_t>(kJoints) * (kTicks - 2));  // every update from the second point on
+  EXPECT_GT(record.jitter, 0);
+  EXPECT_GT(record.jitter_matched, 0);
+  EXPECT_LE(record.jitter_matched, steps);
+  for (const Eigen::VectorXd& psi : record.psi) EXPECT_TRUE(psi.allFinite());
+}
+
 TEST(GaussianProcessErrorModelTest, FlagsAndCountersAreNamedStatesOfOneValue) {
   GaussianProcessErrorModel::Params params;
   const GaussianProcessErrorModel gp(std::make_shared<DiagonalInertiaModel>(kInertia), params, kDt);
@@ -304,8 +327,9 @@ TEST(GaussianProcessErrorModelTest, FlagsAndCountersAreNamedStatesOfOneValue) {
   for (int i = 0; i < gp.num_discrete_states(); ++i) {
     sizes[gp.discrete_state_name(i)] = static_cast<int>(gp.default_discrete_state(i).size());
   }
-  for (const char* name : {"window_count", "window_next_slot", "has_previous_tick", "rejected_samples",
-                           "jitter_recoveries", "accepted_hyperparameter_updates", "rejected_hyperparameter_updates"}) {
+  for (const char* name :
+       {"window_count", "window_next_slot", "has_previous_tick", "rejected_samples", "jitter_recoveries",
+        "accepted_hyperparameter_updates", "rejected_hyperparameter_updates", "jitter_matched_comparisons"}) {
     ASSERT_EQ(sizes.count(name), 1u) << name;
     EXPECT_EQ(sizes[name], 1) << name;
   }
@@ -482,6 +506,7 @@ void ExpectBlockMatchesReference(const GaussianProcessErrorModel::Params& params
     ASSERT_EQ(gp.RejectedUpdates(*context), reference.rejected()) << "tick " << k;
   }
   EXPECT_EQ(gp.JitterRecoveries(*context), 0);
+  EXPECT_EQ(gp.JitterMatchedComparisons(*context), 0);
   EXPECT_GT(reference.accepted(), 0);
   if (expect_rejections) {
     EXPECT_GT(reference.rejected(), 0);

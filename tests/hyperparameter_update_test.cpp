@@ -10,11 +10,13 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "solvers/squared_exponential_gp.h"
 #include "tests/allocation_counter.h"
 #include "tests/error_message_assertions.h"
+#include "tests/long_double_gp_reference.h"
 
 namespace idlearn {
 namespace {
@@ -141,6 +143,8 @@ TEST(HyperparameterUpdateTest, AcceptsImprovingCandidateAsSmoothedGradientStep) 
   const HyperparameterUpdateResult result =
       UpdateSmoothedHyperparameters(w.squared_distances, w.targets, settings, &smoothed, &gp);
   EXPECT_TRUE(result.accepted);
+  EXPECT_FALSE(result.jitter_matched);  // well-conditioned fits have no jitter to match
+  EXPECT_EQ(result.comparison_jitter, 0.0);
   EXPECT_LT(RelativeDifference(smoothed.noise_std, expected.noise_std), 1e-7);
   EXPECT_LT(RelativeDifference(smoothed.signal_std, expected.signal_std), 1e-7);
   EXPECT_LT(RelativeDifference(smoothed.length_scale, expected.length_scale), 1e-7);
@@ -327,6 +331,103 @@ TEST(HyperparameterUpdateTest, FailedFitAtSmoothedHyperparametersLeavesPrior) {
   EXPECT_EQ(result.log_likelihood_before, -std::numeric_limits<double>::infinity());
   ExpectHyperparametersEqual(smoothed, start);
   EXPECT_EQ(gp.size(), 0);
+}
+
+/// A window of `locations` random points in 2-D, each observed twice: targets scale * f(x) plus, if
+/// noise > 0, independent noise per observation.
+Window DuplicatedWindow(int locations, double scale, double noise, std::mt19937& rng) {
+  std::uniform_real_distribution<double> uniform(-2.0, 2.0);
+  std::normal_distribution<double> normal(0.0, noise > 0.0 ? noise : 1.0);
+  Window window;
+  const int n = 2 * locations;
+  window.inputs.resize(2, n);
+  for (int j = 0; j < locations; ++j) {
+    window.inputs.col(j) << uniform(rng), uniform(rng);
+    window.inputs.col(j + locations) = window.inputs.col(j);
+  }
+  window.targets.resize(n);
+  for (int j = 0; j < n; ++j) {
+    const Eigen::Vector2d x = window.inputs.col(j);
+    window.targets(j) =
+        scale * (std::sin(1.3 * x(0)) + 0.5 * std::cos(x.sum())) + (noise > 0.0 ? noise * normal(rng) : 0.0);
+  }
+  window.squared_distances.resize(n, n);
+  SquaredExponentialGp::ComputeSquaredDistances(window.inputs, window.squared_distances);
+  return window;
+}
+
+/// Runs one update from `start` and checks its likelihood comparison against the long double reference:
+/// both sides at the larger of the jitters that separate fits of theta_s and of the candidate need, the
+/// decision that of the reference, and the GP left with the kept fit at its own jitter. `relative_tolerance`
+/// reflects the conditioning of the jittered K (cond ~ n / 1e-10: about 1e-5 relative in double).
+/// Returns (jitter at theta_s, jitter at the candidate).
+std::pair<double, double> ExpectComparisonAtTheSameJitter(const Window& w, const HyperparameterUpdateSettings& settings,
+                                                          const GpHyperparameters& start, double relative_tolerance) {
+  const int n = static_cast<int>(w.targets.size());
+  SquaredExponentialGp gp(n);
+  GpHyperparameters smoothed = start;
+  const HyperparameterUpdateResult result =
+      UpdateSmoothedHyperparameters(w.squared_distances, w.targets, settings, &smoothed, &gp);
+  SquaredExponentialGp probe(n);
+  EXPECT_TRUE(probe.Fit(w.squared_distances, w.targets, start));
+  const double start_jitter = probe.jitter();
+  EXPECT_TRUE(probe.Fit(w.squared_distances, w.targets, result.candidate));
+  const double candidate_jitter = probe.jitter();
+  EXPECT_NE(start_jitter, candidate_jitter);
+  EXPECT_TRUE(result.jitter_matched);
+  const double common = std::max(start_jitter, candidate_jitter);
+  EXPECT_EQ(result.comparison_jitter, common);
+  const double before = testing::LongDoubleGpReference(w.inputs, w.targets, start, common).log_likelihood;
+  const double after = testing::LongDoubleGpReference(w.inputs, w.targets, result.candidate, common).log_likelihood;
+  EXPECT_NEAR(result.log_likelihood_before, before, relative_tolerance * std::abs(before));
+  EXPECT_NEAR(result.log_likelihood_after, after, relative_tolerance * std::abs(after));
+  // The decision is the reference's (the test data keep the two apart by more than the tolerance).
+  EXPECT_GT(std::abs(after - before), 2.0 * relative_tolerance * (std::abs(before) + std::abs(after)));
+  EXPECT_EQ(result.accepted, after > before);
+  EXPECT_EQ(result.accepted, result.log_likelihood_after > result.log_likelihood_before);
+  ExpectHyperparametersEqual(smoothed, result.accepted ? result.candidate : start);
+  ExpectHyperparametersEqual(gp.hyperparameters(), smoothed);
+  EXPECT_EQ(gp.jitter(), result.accepted ? candidate_jitter : start_jitter);
+  return {start_jitter, candidate_jitter};
+}
+
+TEST(HyperparameterUpdateTest, JitteredThetaSIsComparedWithAPlainCandidateAtItsJitter) {
+  // Duplicated noisy observations at (sigma_y, sigma_f) = (1e-4, 1e3), the corner of the default bounds: K is
+  // numerically singular and is jittered; twenty saturated steps lead to a candidate that needs no jitter.
+  // The candidate's likelihood is evaluated again with theta_s's jitter, where the plain value would differ.
+  std::mt19937 rng(17);
+  const Window w = DuplicatedWindow(8, 1.0, 0.1, rng);
+  HyperparameterUpdateSettings settings;
+  settings.smoothing = 1.0;
+  settings.gradient_steps = 20;
+  settings.step_size = 1e9;
+  const GpHyperparameters start{1e-4, 1e3, 1.0};
+  const auto [start_jitter, candidate_jitter] = ExpectComparisonAtTheSameJitter(w, settings, start, 1e-4);
+  EXPECT_GT(start_jitter, 0.0);
+  EXPECT_EQ(candidate_jitter, 0.0);
+  // Evaluated without theta_s's jitter, the candidate's likelihood would be measurably different.
+  SquaredExponentialGp gp(static_cast<int>(w.targets.size()));
+  GpHyperparameters smoothed = start;
+  const HyperparameterUpdateResult result =
+      UpdateSmoothedHyperparameters(w.squared_distances, w.targets, settings, &smoothed, &gp);
+  const double plain = testing::LongDoubleGpReference(w.inputs, w.targets, result.candidate).log_likelihood;
+  EXPECT_GT(std::abs(result.log_likelihood_after - plain), 1e-6 * std::abs(plain));
+}
+
+TEST(HyperparameterUpdateTest, ThetaSIsEvaluatedAgainAtTheLargerJitterOfAJitteredCandidate) {
+  // Duplicated noise-free observations of a large signal at sigma_y = 1e-4, sigma_f = 300: K is numerically
+  // singular at theta_s and at the candidate, whose larger sigma_f makes its jitter (1e-10 trace(K) / n)
+  // larger; theta_s's fit is evaluated again (from the checkpoint) with the candidate's jitter.
+  std::mt19937 rng(19);
+  const Window w = DuplicatedWindow(8, 1000.0, 0.0, rng);
+  HyperparameterUpdateSettings settings;
+  settings.smoothing = 0.5;
+  settings.gradient_steps = 1;
+  settings.step_size = 1e9;
+  const GpHyperparameters start{1e-4, 300.0, 1.0};
+  const auto [start_jitter, candidate_jitter] = ExpectComparisonAtTheSameJitter(w, settings, start, 1e-4);
+  EXPECT_GT(start_jitter, 0.0);
+  EXPECT_GT(candidate_jitter, start_jitter);
 }
 
 TEST(HyperparameterUpdateTest, RepeatedUpdatesMoveTowardTrueHyperparameters) {

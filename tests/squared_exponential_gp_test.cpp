@@ -15,6 +15,7 @@
 
 #include "solvers/kernel_exp.h"
 #include "tests/allocation_counter.h"
+#include "tests/long_double_gp_reference.h"
 
 namespace idlearn {
 namespace {
@@ -271,66 +272,6 @@ TEST(SquaredExponentialGpTest, ChangedPointFallsBackToAFullFitWhereAnUpdateDoesN
   ExpectEqualsFreshFit(gp, d, y, theta, 1e-12, 2);
 }
 
-/// The gradient of log p(y | X, theta) with respect to the log-hyperparameters in long double (64-bit
-/// mantissa): K^-1 by Gauss-Jordan elimination with partial pivoting, traces summed entry by entry.
-Eigen::Vector3d LongDoubleGradient(const Eigen::MatrixXd& inputs, const Eigen::VectorXd& y,
-                                   const GpHyperparameters& theta) {
-  using Real = long double;
-  const int n = static_cast<int>(y.size());
-  const Real sy2 = static_cast<Real>(theta.noise_std) * theta.noise_std;
-  const Real sf2 = static_cast<Real>(theta.signal_std) * theta.signal_std;
-  const Real l2 = static_cast<Real>(theta.length_scale) * theta.length_scale;
-  std::vector<Real> e(n * n), dist(n * n), a(n * n), inv(n * n, 0.0L);
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      Real sum = 0.0L;
-      for (int k = 0; k < inputs.rows(); ++k) {
-        const Real diff = static_cast<Real>(inputs(k, i)) - inputs(k, j);
-        sum += diff * diff;
-      }
-      dist[i * n + j] = sum;
-      e[i * n + j] = std::exp(-sum / (2.0L * l2));
-      a[i * n + j] = sf2 * e[i * n + j] + (i == j ? sy2 : 0.0L);
-    }
-    inv[i * n + i] = 1.0L;
-  }
-  for (int c = 0; c < n; ++c) {
-    int pivot = c;
-    for (int r = c + 1; r < n; ++r)
-      if (std::fabs(a[r * n + c]) > std::fabs(a[pivot * n + c])) pivot = r;
-    for (int k = 0; k < n; ++k) {
-      std::swap(a[c * n + k], a[pivot * n + k]);
-      std::swap(inv[c * n + k], inv[pivot * n + k]);
-    }
-    const Real scale = 1.0L / a[c * n + c];
-    for (int k = 0; k < n; ++k) {
-      a[c * n + k] *= scale;
-      inv[c * n + k] *= scale;
-    }
-    for (int r = 0; r < n; ++r) {
-      if (r == c) continue;
-      const Real f = a[r * n + c];
-      for (int k = 0; k < n; ++k) {
-        a[r * n + k] -= f * a[c * n + k];
-        inv[r * n + k] -= f * inv[c * n + k];
-      }
-    }
-  }
-  std::vector<Real> alpha(n, 0.0L);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) alpha[i] += inv[i * n + j] * y(j);
-  Real g0 = 0.0L, g1 = 0.0L, g2 = 0.0L;
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      const Real c = alpha[i] * alpha[j] - inv[i * n + j];
-      if (i == j) g0 += c * sy2;
-      g1 += c * sf2 * e[i * n + j];
-      g2 += 0.5L * c * sf2 * e[i * n + j] * dist[i * n + j] / l2;
-    }
-  }
-  return {static_cast<double>(g0), static_cast<double>(g1), static_cast<double>(g2)};
-}
-
 TEST(SquaredExponentialGpTest, GradientKeepsItsDigitsWhenTheSignalIsFarBelowTheNoise) {
   // sigma_f^2 << sigma_y^2: the sigma_f term is a sum of small entries, not a difference of nearly equal
   // totals (which lost 3.4% at (1e3, 1e-4)). Checked against the long double reference, with the other
@@ -346,13 +287,182 @@ TEST(SquaredExponentialGpTest, GradientKeepsItsDigitsWhenTheSignalIsFarBelowTheN
                                         GpHyperparameters{1e-2, 1.0, 0.8}, GpHyperparameters{1.0, 1e3, 2.0}}) {
     ASSERT_TRUE(gp.Fit(d, y, theta));
     const Eigen::Vector3d gradient = gp.LogLikelihoodGradient();
-    const Eigen::Vector3d reference = LongDoubleGradient(x, y, theta);
+    const Eigen::Vector3d reference = testing::LongDoubleGpReference(x, y, theta).gradient;
     for (int c = 0; c < 3; ++c) {
       EXPECT_NEAR(gradient(c), reference(c), 1e-6 * std::abs(reference(c)) + 1e-300)
           << "component " << c << " at theta = (" << theta.noise_std << ", " << theta.signal_std << ", "
           << theta.length_scale << ")";
     }
   }
+}
+
+/// Windows whose K factorises in double but is numerically singular: sigma_y^2 / sigma_f^2 = 1e-14 (the
+/// smallest noise and largest signal of the default bounds), and a window of 50 at 1e-12 (pivot ratio 2e-12),
+/// where the plain factor's gradient has the wrong sign in its length-scale component.
+struct SingularCorner {
+  const char* name;
+  Eigen::MatrixXd inputs;
+  Eigen::VectorXd targets;
+  GpHyperparameters theta;
+  /// Relative accuracy of the gradient at the jittered K in double: its traces cancel by about
+  /// eps alpha^2 sigma_f^2 n / |gradient| (the plain factor's gradients were off by factors up to 1e4).
+  double gradient_tolerance = 3e-3;
+};
+
+std::vector<SingularCorner> NumericallySingularCorners() {
+  std::mt19937 rng(41);
+  std::vector<SingularCorner> corners;
+  const Eigen::MatrixXd base = RandomInputs(3, 6, rng);
+  Eigen::MatrixXd duplicates(3, 12);
+  duplicates << base, base;
+  corners.push_back({"duplicate inputs", duplicates, SmoothTargets(duplicates, rng, 0.1), {1e-4, 1e3, 1.0}});
+  const Eigen::MatrixXd spread = RandomInputs(3, 15, rng);
+  corners.push_back({"huge length scale", spread, SmoothTargets(spread, rng, 0.1), {1e-4, 1e3, 1e3}});
+  Eigen::MatrixXd shifted = base;
+  shifted.row(0).array() += 1e-7;
+  Eigen::MatrixXd near_duplicates(3, 12);
+  near_duplicates << base, shifted;
+  corners.push_back(
+      {"near-duplicate inputs", near_duplicates, SmoothTargets(near_duplicates, rng, 0.1), {1e-4, 1e3, 1.0}});
+  const Eigen::MatrixXd locations = RandomInputs(6, 25, rng, 0.7);
+  Eigen::MatrixXd window(6, 50);
+  window << locations, locations;
+  corners.push_back(
+      {"50 duplicated inputs, pivot ratio 2e-12", window, SmoothTargets(window, rng, 0.1), {1e-4, 100.0, 1.0}, 1e-2});
+  return corners;
+}
+
+TEST(SquaredExponentialGpTest, NumericallySingularKernelThatFactorisesGetsJitter) {
+  for (const SingularCorner& corner : NumericallySingularCorners()) {
+    SCOPED_TRACE(corner.name);
+    const Eigen::Index n = corner.targets.size();
+    Eigen::MatrixXd d(n, n);
+    SquaredExponentialGp::ComputeSquaredDistances(corner.inputs, d);
+    // Why: the plain K's Cholesky pivots (in long double) span more than 11 decades.
+    ASSERT_LT(testing::LongDoubleGpReference(corner.inputs, corner.targets, corner.theta).pivot_ratio, 1e-11);
+    SquaredExponentialGp gp(static_cast<int>(n));
+    ASSERT_TRUE(gp.Fit(d, corner.targets, corner.theta));
+    // The plain factorisation succeeded; the singularity test added the jitter, and the first one sufficed.
+    EXPECT_EQ(gp.jitter_recoveries(), 1);
+    EXPECT_EQ(gp.ill_conditioned_recoveries(), 1);
+    const double mean_diagonal =
+        corner.theta.signal_std * corner.theta.signal_std + corner.theta.noise_std * corner.theta.noise_std;
+    EXPECT_NEAR(gp.jitter(), 1e-10 * mean_diagonal, 1e-15 * mean_diagonal);
+    // At the jittered K, likelihood and gradient (sign and value) agree with the reference at the same jitter,
+    // to the accuracy its conditioning allows in double (cond ~ n 1e10: ~1e-6 for the likelihood).
+    const testing::LongDoubleGpFit reference =
+        testing::LongDoubleGpReference(corner.inputs, corner.targets, corner.theta, gp.jitter());
+    EXPECT_GE(reference.pivot_ratio, 1e-10);
+    EXPECT_NEAR(gp.log_marginal_likelihood(), reference.log_likelihood, 1e-5 * std::abs(reference.log_likelihood));
+    const Eigen::Vector3d gradient = gp.LogLikelihoodGradient();
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(std::signbit(gradient(c)), std::signbit(reference.gradient(c))) << "component " << c;
+      EXPECT_NEAR(gradient(c), reference.gradient(c), corner.gradient_tolerance * std::abs(reference.gradient(c)))
+          << "component " << c;
+    }
+  }
+}
+
+TEST(SquaredExponentialGpTest, IllConditionedButNotSingularKernelGetsNoJitter) {
+  // Duplicate inputs at sigma_y^2 / sigma_f^2 = 1e-8: K is ill conditioned (pivot ratio ~1e-8) but its
+  // double factor is accurate, so no jitter is added and the fit is that of the plain K (to the accuracy of
+  // double at cond ~1e9: 1e-8 for the likelihood, 1e-3 for the gradient).
+  std::mt19937 rng(43);
+  const Eigen::MatrixXd base = RandomInputs(3, 6, rng);
+  Eigen::MatrixXd x(3, 12);
+  x << base, base;
+  const Eigen::VectorXd y = SmoothTargets(x, rng, 0.1);
+  const GpHyperparameters theta{1e-3, 10.0, 1.0};
+  const testing::LongDoubleGpFit reference = testing::LongDoubleGpReference(x, y, theta);
+  ASSERT_GT(reference.pivot_ratio, 1e-10);
+  ASSERT_LT(reference.pivot_ratio, 1e-6);
+  Eigen::MatrixXd d(12, 12);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  SquaredExponentialGp gp(12);
+  ASSERT_TRUE(gp.Fit(d, y, theta));
+  EXPECT_EQ(gp.jitter(), 0.0);
+  EXPECT_EQ(gp.jitter_recoveries(), 0);
+  EXPECT_NEAR(gp.log_marginal_likelihood(), reference.log_likelihood, 1e-8 * std::abs(reference.log_likelihood));
+  const Eigen::Vector3d gradient = gp.LogLikelihoodGradient();
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(gradient(c), reference.gradient(c), 1e-3 * std::abs(reference.gradient(c))) << "component " << c;
+  }
+}
+
+TEST(SquaredExponentialGpTest, ChangedPointUpdatesApplyTheSingularityTestLikeFreshFits) {
+  // A sliding window at sigma_y^2 / sigma_f^2 = 1e-14 into which, now and then, a point arrives that duplicates
+  // one already in the window: while both are in it, K is numerically singular and every fit (the O(N^2)
+  // update that brings the duplicate in included) must be jittered as a fresh fit is; otherwise updates apply.
+  constexpr int kCapacity = 20, kDimension = 6, kTicks = 8 * kCapacity;
+  std::mt19937 rng(47);
+  Eigen::MatrixXd stream = RandomInputs(kDimension, kTicks, rng, 0.8);
+  for (int t = 10; t < kTicks; t += 30) stream.col(t) = stream.col(t - 4);
+  const Eigen::VectorXd stream_targets = SmoothTargets(stream, rng, 0.05);
+  Eigen::MatrixXd window(kDimension, kCapacity);
+  Eigen::VectorXd targets(kCapacity);
+  SquaredExponentialGp gp(kCapacity);
+  const GpHyperparameters theta{1e-4, 1e3, 1.0};
+  int count = 0, jittered = 0;
+  for (int t = 0; t < kTicks; ++t) {
+    const int slot = t % kCapacity;
+    window.col(slot) = stream.col(t);
+    targets(slot) = stream_targets(t);
+    count = std::min(count + 1, kCapacity);
+    Eigen::MatrixXd d(count, count);
+    SquaredExponentialGp::ComputeSquaredDistances(window.leftCols(count), d);
+    ASSERT_TRUE(gp.FitChangedPoint(d, targets.head(count), theta, slot)) << "t = " << t;
+    bool has_duplicate = false;
+    for (int i = 0; i < count; ++i)
+      for (int j = 0; j < i; ++j) has_duplicate = has_duplicate || window.col(i) == window.col(j);
+    EXPECT_EQ(gp.jitter() > 0.0, has_duplicate) << "t = " << t;
+    jittered += has_duplicate;
+    SquaredExponentialGp fresh(kCapacity);
+    ASSERT_TRUE(fresh.Fit(d, targets.head(count), theta));
+    EXPECT_EQ(gp.jitter(), fresh.jitter()) << "t = " << t;
+    ExpectEqualsFreshFit(gp, d, targets.head(count), theta, 1e-9, t);
+  }
+  EXPECT_GT(jittered, 0);
+  EXPECT_EQ(gp.jitter_recoveries(), jittered);
+  EXPECT_GT(gp.ill_conditioned_recoveries(), 0);
+  EXPECT_GT(gp.factor_updates(), kTicks / 4);
+}
+
+TEST(SquaredExponentialGpTest, LikelihoodAtAnotherJitterMatchesTheReference) {
+  std::mt19937 rng(53);
+  const int n = 15;
+  const Eigen::MatrixXd x = RandomInputs(3, n, rng);
+  const Eigen::VectorXd y = SmoothTargets(x, rng, 0.1);
+  Eigen::MatrixXd d(n, n);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  SquaredExponentialGp gp(n);
+  EXPECT_THROW(gp.LogMarginalLikelihoodWithJitter(y, 1e-3), std::logic_error);
+  const GpHyperparameters kept{0.1, 1.0, 0.8};
+  ASSERT_TRUE(gp.Fit(d, y, kept));
+  const double own = gp.log_marginal_likelihood();
+  const Eigen::VectorXd alpha = gp.alpha();
+  EXPECT_EQ(gp.LogMarginalLikelihoodWithJitter(y, 0.0), own);
+  for (const double jitter : {1e-6, 1e-2, 0.5}) {
+    const double reference = testing::LongDoubleGpReference(x, y, kept, jitter).log_likelihood;
+    EXPECT_NEAR(gp.LogMarginalLikelihoodWithJitter(y, jitter), reference, 1e-10 * std::abs(reference)) << jitter;
+  }
+  // The fit itself is unchanged.
+  EXPECT_EQ(gp.log_marginal_likelihood(), own);
+  EXPECT_EQ(gp.jitter(), 0.0);
+  EXPECT_EQ(gp.alpha(), alpha);
+  // The checkpointed fit, while another one is current.
+  EXPECT_THROW(gp.CheckpointLogMarginalLikelihoodWithJitter(y, 1e-3), std::logic_error);
+  gp.SaveCheckpoint();
+  const GpHyperparameters other{0.3, 0.5, 2.0};
+  ASSERT_TRUE(gp.Fit(d, y, other));
+  const double reference = testing::LongDoubleGpReference(x, y, kept, 1e-2).log_likelihood;
+  EXPECT_NEAR(gp.CheckpointLogMarginalLikelihoodWithJitter(y, 1e-2), reference, 1e-10 * std::abs(reference));
+  const double other_reference = testing::LongDoubleGpReference(x, y, other, 1e-2).log_likelihood;
+  EXPECT_NEAR(gp.LogMarginalLikelihoodWithJitter(y, 1e-2), other_reference, 1e-10 * std::abs(other_reference));
+  gp.RestoreCheckpoint();
+  EXPECT_EQ(gp.log_marginal_likelihood(), own);
+  EXPECT_THROW(gp.LogMarginalLikelihoodWithJitter(y.head(n - 1), 1e-3), std::invalid_argument);
+  EXPECT_THROW(gp.LogMarginalLikelihoodWithJitter(y, -1e-3), std::invalid_argument);
+  EXPECT_THROW(gp.LogMarginalLikelihoodWithJitter(y, std::nan("")), std::invalid_argument);
 }
 
 TEST(SquaredExponentialGpTest, LogMarginalLikelihoodMatchesDenseComputation) {
@@ -585,6 +695,7 @@ TEST(SquaredExponentialGpTest, NoHeapAllocationAfterConstruction) {
     variance = gp.PredictiveVariance(to_query);
     SquaredExponentialGp::ComputeSquaredDistances(duplicates, d_duplicates);
     ok = ok && gp.Fit(d_duplicates, y.head(8), {1e-9, 1.0, 1.0});  // jitter recovery path
+    ok = ok && std::isfinite(gp.LogMarginalLikelihoodWithJitter(y.head(8), 1e-3));
     allocations = counter.count();
   }
   EXPECT_EQ(allocations, 0);
