@@ -30,7 +30,13 @@ struct ConfigKey {
   std::string key;      ///< dotted name, e.g. "gp.window_size"
   std::string allowed;  ///< printed range or list of values
   std::string meaning;  ///< one line for --help, with the unit
-  /// Parses `text` (a YAML plain scalar) into the config; throws ConfigError prefixed by `where`.
+  /// What a value must be, for messages: "a number in (0, inf)", "an integer in [2, 1000]", "true or false".
+  std::string expected;
+  /// Free text or one of a list of names: a quoted YAML string is a valid value. Keys that take a number or a
+  /// boolean refuse a quoted value (YAML reads `"0.1"` as a string).
+  bool takes_text = false;
+  /// Parses `text` (a YAML scalar) into the config; throws ConfigError prefixed by `where`, naming the text found
+  /// and the value expected.
   Setter set;
   /// The current value as text that `set` reads back to the same value ("[a, b, c]" for a list key).
   Getter get;
@@ -48,9 +54,10 @@ class ConfigSchema {
   /// A number in `range`; `field` returns the member it sets.
   ConfigSchema& Real(std::string key, ConfigRange range, std::string meaning, std::function<double&(Config&)> field) {
     const std::string allowed = range.ToString();
+    const std::string expected = "a number in " + allowed;
     return Add({std::move(key), allowed, std::move(meaning),
                 [=](Config& c, const std::string& text, const std::string& where) {
-                  const double value = ReadReal(text, where);
+                  const double value = ReadReal(text, where, expected);
                   if (!range.Contains(value)) {
                     throw ConfigError(where + ": value " + FormatConfigReal(value) + " is outside the allowed range " +
                                       allowed);
@@ -60,7 +67,8 @@ class ConfigSchema {
                 [=](const Config& c) {
                   Config copy = c;
                   return FormatConfigReal(field(copy));
-                }});
+                }},
+               expected);
   }
   /// A list of exactly `size` numbers, each in `range` (e.g. a position [x, y, z]); `field` returns the
   /// member (of that size) it sets. A list key is not a sweep axis.
@@ -81,13 +89,15 @@ class ConfigSchema {
                           return text + "]";
                         }};
     k.list_size = size;
+    k.expected = allowed;
     k.set_list = [=](Config& c, const std::vector<std::string>& items, const std::string& where) {
       if (items.size() != size) {
         throw ConfigError(where + ": expected " + allowed + ", got " + std::to_string(items.size()) + " values");
       }
       Eigen::VectorXd values(static_cast<Eigen::Index>(size));  // all checked before any is written
       for (std::size_t i = 0; i < size; ++i) {
-        const double value = ReadReal(items[i], where + " entry " + std::to_string(i));
+        const double value =
+            ReadReal(items[i], where + " entry " + std::to_string(i), "a number in " + range.ToString());
         if (!range.Contains(value)) {
           throw ConfigError(where + " entry " + std::to_string(i) + ": value " + FormatConfigReal(value) +
                             " is outside the allowed range " + range.ToString());
@@ -103,16 +113,19 @@ class ConfigSchema {
                         std::function<void(Config&, std::int64_t)> set,
                         std::function<std::int64_t(const Config&)> get) {
     const std::string allowed = "integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+    const std::string expected = "an " + allowed;
     return Add({std::move(key), allowed, std::move(meaning),
                 [=](Config& c, const std::string& text, const std::string& where) {
-                  const double value = ReadReal(text, where);
-                  if (value != std::floor(value) || value < static_cast<double>(min) ||
-                      value > static_cast<double>(max)) {
-                    throw ConfigError(where + ": value " + FormatConfigReal(value) + " is not an " + allowed);
+                  std::int64_t value = 0;
+                  if (!ParseConfigInteger(text, value) || value < min || value > max) {
+                    const std::string reason = ExplainNotAConfigReal(text);
+                    throw ConfigError(where + ": expected " + expected + ", got '" + text + "'" +
+                                      (reason.empty() ? "" : " (" + reason + ")"));
                   }
-                  set(c, static_cast<std::int64_t>(value));
+                  set(c, value);
                 },
-                [=](const Config& c) { return std::to_string(get(c)); }});
+                [=](const Config& c) { return std::to_string(get(c)); }},
+               expected);
   }
   /// true or false.
   ConfigSchema& Boolean(std::string key, std::string meaning, std::function<bool&(Config&)> field) {
@@ -127,7 +140,8 @@ class ConfigSchema {
                 [=](const Config& c) {
                   Config copy = c;
                   return std::string(field(copy) ? "true" : "false");
-                }});
+                }},
+               "true or false");
   }
   /// Free text, e.g. a file path (any single YAML value, empty allowed: `''`); `field` returns the member it sets.
   /// The value is not checked here (check it in a CrossCheck, naming the key).
@@ -137,7 +151,8 @@ class ConfigSchema {
                 [=](const Config& c) {
                   Config copy = c;
                   return field(copy);
-                }});
+                }},
+               "text", true);
   }
   /// One of the names in `allowed`; `set` throws std::invalid_argument for any other name.
   ConfigSchema& Choice(std::string key, std::string allowed, std::string meaning,
@@ -151,7 +166,8 @@ class ConfigSchema {
                     throw ConfigError(where + ": value '" + text + "' is not one of " + allowed);
                   }
                 },
-                std::move(get)});
+                std::move(get)},
+               "one of " + allowed, true);
   }
   /// Adds the check of values that involve several keys; it throws ConfigError naming them, prefixed by
   /// the source it is given.
@@ -195,12 +211,18 @@ class ConfigSchema {
   }
 
  private:
-  static double ReadReal(const std::string& text, const std::string& where) {
+  static double ReadReal(const std::string& text, const std::string& where, const std::string& expected) {
     double value = 0.0;
-    if (!ParseConfigReal(text, value)) throw ConfigError(where + ": expected a number, got '" + text + "'");
+    if (!ParseConfigReal(text, value)) {
+      const std::string reason = ExplainNotAConfigReal(text);
+      throw ConfigError(where + ": expected " + expected + ", got '" + text + "'" +
+                        (reason.empty() ? "" : " (" + reason + ")"));
+    }
     return value;
   }
-  ConfigSchema& Add(ConfigKey<Config> key) {
+  ConfigSchema& Add(ConfigKey<Config> key, std::string expected = "", bool takes_text = false) {
+    if (!expected.empty()) key.expected = std::move(expected);
+    key.takes_text = takes_text;
     keys_.push_back(std::move(key));
     return *this;
   }

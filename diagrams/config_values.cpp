@@ -1,8 +1,10 @@
 #include "diagrams/config_values.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <sstream>
+#include <system_error>
 
 namespace idlearn {
 
@@ -46,6 +48,49 @@ bool ParseConfigReal(const std::string& text, double& value) {
   const auto result = std::from_chars(body.data(), end, parsed);
   if (result.ec != std::errc() || result.ptr != end) return false;
   value = sign * parsed;
+  return true;
+}
+
+std::string ExplainNotAConfigReal(const std::string& text) {
+  std::string body = text;
+  if (!body.empty() && (body[0] == '+' || body[0] == '-')) body.erase(0, 1);
+  std::string lower;
+  for (const char c : body) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower.size() > 2 && lower[0] == '0' && (lower[1] == 'x' || lower[1] == 'o' || lower[1] == 'b')) {
+    return "hexadecimal, octal and binary numbers are not read; write the number in decimal";
+  }
+  if (lower == "inf" || lower == "infinity" || lower == "nan") return "write infinity as .inf and not-a-number as .nan";
+  if (body.empty() || !(std::isdigit(static_cast<unsigned char>(body[0])) || body[0] == '.')) return "";
+  double parsed = 0.0;
+  const char* end = body.data() + body.size();
+  const auto result = std::from_chars(body.data(), end, parsed);
+  if (result.ec == std::errc::result_out_of_range && result.ptr == end) {
+    // from_chars reports both overflow and underflow; a mantissa of 0 cannot overflow.
+    const std::size_t exponent = lower.find('e');
+    const bool tiny = exponent != std::string::npos && exponent + 1 < lower.size() && lower[exponent + 1] == '-';
+    return tiny ? "too close to 0 for a double, whose smallest positive value is about 4.9e-324"
+                : "too large for a double, whose largest value is about 1.8e308";
+  }
+  return "";
+}
+
+bool ParseConfigInteger(const std::string& text, std::int64_t& value) {
+  const std::size_t digits_begin = !text.empty() && (text[0] == '+' || text[0] == '-') ? 1 : 0;
+  const bool all_digits =
+      text.size() > digits_begin && text.find_first_not_of("0123456789", digits_begin) == std::string::npos;
+  if (all_digits) {
+    const char* begin = text.data() + (text[0] == '+' ? 1 : 0);
+    const char* end = text.data() + text.size();
+    const auto result = std::from_chars(begin, end, value);
+    return result.ec == std::errc() && result.ptr == end;
+  }
+  double real = 0.0;
+  constexpr double kLargestExactInteger = 9007199254740992.0;  // 2^53
+  if (!ParseConfigReal(text, real) || !std::isfinite(real) || real != std::floor(real) ||
+      std::fabs(real) > kLargestExactInteger) {
+    return false;
+  }
+  value = static_cast<std::int64_t>(real);
   return true;
 }
 

@@ -31,6 +31,13 @@ struct ConfigRange {
 std::string FormatConfigReal(double value);
 /// Parses a decimal number or YAML's .inf/-.inf/.nan spellings; returns false if `text` is not a number.
 bool ParseConfigReal(const std::string& text, double& value);
+/// Why `text` is not a number ParseConfigReal reads, as a phrase for messages ("too large for a double, whose
+/// largest value is about 1.8e308"); empty if there is nothing to say beyond "not a number".
+std::string ExplainNotAConfigReal(const std::string& text);
+/// Parses a whole number: decimal digits with an optional sign (exact over the whole int64 range), or a number
+/// ParseConfigReal reads that is a whole number of magnitude at most 2^53 (e.g. "1e3", "10.0"); returns
+/// false for anything else (a fraction, a value beyond int64 or not a number at all).
+bool ParseConfigInteger(const std::string& text, std::int64_t& value);
 /// Parses YAML booleans (true/false, yes/no, on/off in lower, Capital or UPPER case); false if not one.
 bool ParseConfigBool(const std::string& text, bool& value);
 

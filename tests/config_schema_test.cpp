@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "diagrams/config_values.h"
@@ -73,6 +74,67 @@ TEST(ConfigValuesTest, RealsParseStrictlyAndFormatToTheSameValue) {
   EXPECT_EQ(ConfigRange::UnitInterval().ToString(), "(0, 1]");
   EXPECT_EQ(ConfigRange::NonNegative().ToString(), "[0, inf)");
   EXPECT_FALSE(ConfigRange::NonNegative().Contains(std::nan("")));
+}
+
+TEST(ConfigValuesTest, IntegersParseExactlyAndOnlyWholeNumbers) {
+  std::int64_t v = 0;
+  for (const auto& [text, expected] : std::vector<std::pair<std::string, std::int64_t>>{
+           {"0", 0},
+           {"-7", -7},
+           {"+12", 12},
+           {"9223372036854775807", INT64_MAX},
+           {"-9223372036854775808", INT64_MIN},
+           {"9007199254740993", 9007199254740993},  // 2^53 + 1: no double holds it
+           {"1e3", 1000},
+           {"10.0", 10},
+           {"9007199254740992.0", 9007199254740992}}) {
+    ASSERT_TRUE(ParseConfigInteger(text, v)) << text;
+    EXPECT_EQ(v, expected) << text;
+  }
+  for (const char* bad : {"", "1.5", "abc", "12abc", "0x10", "9223372036854775808", "1e19", "9007199254740994.0",
+                          ".inf", ".nan", "-", "+", " 1"}) {
+    EXPECT_FALSE(ParseConfigInteger(bad, v)) << "'" << bad << "'";
+  }
+}
+
+TEST(ConfigValuesTest, TheReasonANumberIsNotReadIsGivenWhereThereIsOne) {
+  EXPECT_NE(ExplainNotAConfigReal("1e400").find("too large for a double"), std::string::npos);
+  EXPECT_NE(ExplainNotAConfigReal("-1e400").find("too large for a double"), std::string::npos);
+  EXPECT_NE(ExplainNotAConfigReal("1e-400").find("too close to 0"), std::string::npos);
+  for (const char* other_base : {"0x10", "0o17", "0b101", "-0X1F"}) {
+    EXPECT_NE(ExplainNotAConfigReal(other_base).find("decimal"), std::string::npos) << other_base;
+  }
+  EXPECT_NE(ExplainNotAConfigReal("inf").find(".inf"), std::string::npos);
+  EXPECT_NE(ExplainNotAConfigReal("NaN").find(".nan"), std::string::npos);
+  EXPECT_EQ(ExplainNotAConfigReal("abc"), "");
+  EXPECT_EQ(ExplainNotAConfigReal("12abc"), "");
+  double v = 0.0;
+  EXPECT_TRUE(ParseConfigReal("1e-310", v));  // a subnormal is a double
+  EXPECT_EQ(v, 1e-310);
+  EXPECT_FALSE(ParseConfigReal("1e400", v));
+}
+
+TEST(ConfigSchemaTest, EveryKeySaysWhatItExpectsAndWhetherItTakesText) {
+  const ConfigSchema<TestConfig> schema = MakeSchema();
+  EXPECT_EQ(schema.Find("rate")->expected, "a number in (0, 1]");
+  EXPECT_EQ(schema.Find("count")->expected, "an integer in [1, 10]");
+  EXPECT_EQ(schema.Find("enabled")->expected, "true or false");
+  EXPECT_EQ(schema.Find("mode")->expected, "one of fast, slow");
+  EXPECT_EQ(schema.Find("offset_m")->expected, "a list of 3 numbers in [-1, 1]");
+  EXPECT_EQ(schema.Find("path")->expected, "text");
+  for (const char* key : {"rate", "count", "enabled", "offset_m"}) EXPECT_FALSE(schema.Find(key)->takes_text) << key;
+  for (const char* key : {"mode", "path"}) EXPECT_TRUE(schema.Find(key)->takes_text) << key;
+  TestConfig c;
+  EXPECT_THROWS_MESSAGE(schema.Find("rate")->set(c, "1e400", "key 'rate'"), ConfigError, "key 'rate'",
+                        "expected a number in (0, 1], got '1e400'", "too large");
+  EXPECT_THROWS_MESSAGE(schema.Find("count")->set(c, "0x5", "key 'count'"), ConfigError,
+                        "expected an integer in [1, 10], got '0x5'", "decimal");
+  EXPECT_THROWS_MESSAGE(schema.Find("count")->set(c, "11", "key 'count'"), ConfigError,
+                        "expected an integer in [1, 10], got '11'");
+  EXPECT_THROWS_MESSAGE(schema.Find("offset_m")->set_list(c, {"0", "x", "0"}, "key 'offset_m'"), ConfigError, "entry 1",
+                        "expected a number in [-1, 1], got 'x'");
+  schema.Find("count")->set(c, "1e1", "key 'count'");
+  EXPECT_EQ(c.count, 10);
 }
 
 TEST(ConfigSchemaTest, EachKindOfKeySetsChecksAndWritesBack) {

@@ -1,77 +1,77 @@
 #include "diagrams/cli/scenario_document.h"
 
-#include <yaml-cpp/yaml.h>
+#include <yaml-cpp/exceptions.h>
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <system_error>
+#include <utility>
 #include <vector>
 
+#include "diagrams/cli/scenario_yaml_reader.h"
+#include "diagrams/cli/utf8_text.h"
 #include "diagrams/config_error.h"
 
 namespace idlearn {
 namespace {
 
-/// Appends the leaves below `node` (reached by `prefix`) to `document`.
-void Flatten(const YAML::Node& node, const std::string& prefix, const std::string& source, ScenarioDocument& document) {
-  const std::string where = source + ": key '" + prefix + "'";
-  if (node.IsMap()) {
-    for (const auto& item : node) {
-      if (!item.first.IsScalar()) throw ConfigError(source + ": every key must be a name");
-      const std::string key = item.first.Scalar();
-      Flatten(item.second, prefix.empty() ? key : prefix + "." + key, source, document);
-    }
-    return;
+/// Throws ConfigError (prefixed by `prefix`) if `text` is not UTF-8 text.
+void RefuseNonUtf8(const std::string& text, const std::string& prefix) {
+  if (const std::optional<Utf8Problem> problem = FindUtf8Problem(text)) {
+    throw ConfigError(prefix + ": not UTF-8 text at " + DescribeUtf8Problem(*problem));
   }
-  if (prefix.empty()) {
-    if (node.IsNull()) return;  // an empty document
-    throw ConfigError(source + ": the top level must be a map of keys");
-  }
-  ScenarioEntry entry{prefix, {}, node.IsSequence(), source};
-  if (node.IsScalar()) {
-    entry.values.push_back(node.Scalar());
-  } else if (node.IsSequence()) {
-    for (const auto& item : node) {
-      if (!item.IsScalar()) throw ConfigError(where + ": list entries must be single values");
-      entry.values.push_back(item.Scalar());
-    }
-  } else {
-    throw ConfigError(where + ": expected a value, got nothing");
-  }
-  document.entries.push_back(std::move(entry));
 }
+
+std::string DocumentCount(int documents) { return std::to_string(documents) + " YAML documents (separated by '---')"; }
 
 }  // namespace
 
 ScenarioDocument ReadScenarioDocument(const std::string& yaml_text, const std::string& source,
                                       const std::vector<std::string>& overrides) {
   ScenarioDocument document;
+  RefuseNonUtf8(yaml_text, source);
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(yaml_text);
-    if (documents.size() > 1) {
-      throw ConfigError(source + ": holds " + std::to_string(documents.size()) +
-                        " YAML documents (separated by '---'); a scenario file is one document");
+    ScenarioYamlReader::Result file = ScenarioYamlReader::Read(yaml_text, source, source);
+    if (file.documents > 1) {
+      throw ConfigError(source + ": holds " + DocumentCount(file.documents) + "; a scenario file is one document");
     }
-    if (!documents.empty()) Flatten(documents.front(), "", source, document);
+    document.entries = std::move(file.entries);
   } catch (const YAML::Exception& e) {
     throw ConfigError(source + ": not valid YAML: " + e.what());
   }
+  std::map<std::string, std::string> overridden;  // key -> the override that set it
   for (const std::string& item : overrides) {
+    const std::string shown = "--set '" + EscapeNonAscii(item) + "'";
+    RefuseNonUtf8(item, shown);
     const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0) throw ConfigError("--set '" + item + "': expected key=value");
-    YAML::Node value;
-    try {
-      value = YAML::Load(item.substr(eq + 1));
-    } catch (const YAML::Exception& e) {
-      throw ConfigError("--set '" + item + "': value is not valid YAML: " + e.what());
-    }
+    if (eq == std::string::npos || eq == 0) throw ConfigError(shown + ": expected key=value");
     const std::string key = item.substr(0, eq);
-    if (value.IsMap() || value.IsNull()) {
-      throw ConfigError("--set '" + item + "': key '" + key + "' needs a single value or a list");
+    const auto [first, inserted] = overridden.emplace(key, item);
+    if (!inserted) {
+      throw ConfigError("--set: key '" + key + "' is overridden twice ('" + first->second + "' and '" + item +
+                        "'); give each key once");
     }
-    Flatten(value, key, "--set", document);
+    ScenarioYamlReader::Result value;
+    try {
+      value = ScenarioYamlReader::Read(item.substr(eq + 1), shown, "--set", key);
+    } catch (const YAML::Exception& e) {
+      throw ConfigError(shown + ": value is not valid YAML: " + e.what());
+    }
+    if (value.documents > 1) throw ConfigError(shown + ": the value holds " + DocumentCount(value.documents));
+    if (value.entries.empty()) throw ConfigError(shown + ": key '" + key + "' needs a single value or a list");
+    for (ScenarioEntry& entry : value.entries) document.entries.push_back(std::move(entry));
   }
   return document;
+}
+
+void RefuseQuotedValue(const ScenarioEntry& entry, std::size_t index, const std::string& expected,
+                       const std::string& where) {
+  if (!entry.IsQuoted(index)) return;
+  const std::string& text = entry.values[index];
+  throw ConfigError(where + ": expected " + expected + ", got the quoted string \"" + text +
+                    "\" (quotes make a YAML string; write " + (text.empty() ? "a value" : text) + " without them)");
 }
 
 std::string ReadScenarioFileText(const std::string& path, const std::string& provided) {

@@ -84,15 +84,25 @@ ScenarioFile<Config> ApplyScenarioDocument(const ConfigSchema<Config>& schema, c
     const ConfigKey<Config>* list_key = sweep ? nullptr : schema.Find(entry.key);
     if (list_key != nullptr && list_key->list_size > 0) {
       if (!entry.is_list) throw ConfigError(where + ": expected " + list_key->allowed + ", got a single value");
+      for (std::size_t i = 0; i < entry.values.size(); ++i) {
+        RefuseQuotedValue(entry, i, list_key->expected, where + " entry " + std::to_string(i));
+      }
       list_key->set_list(file.base, entry.values, where);
       continue;
     }
-    if (!sweep && entry.is_list) throw ConfigError(where + ": expected a single value, got a list");
+    if (!sweep && entry.is_list) {
+      const ConfigKey<Config>* key = schema.Find(entry.key);
+      std::string list;
+      for (const std::string& value : entry.values) list += (list.empty() ? "" : ", ") + value;
+      throw ConfigError(where + ": expected a single value" + (key ? " (" + key->expected + ")" : std::string()) +
+                        ", got the list [" + list + "]");
+    }
     if (entry.key == "name") {
       file.name = entry.values.front();
     } else if (entry.key == "scenario") {
       file.scenario = entry.values.front();
     } else if (entry.key == "threads") {
+      RefuseQuotedValue(entry, 0, "an integer in [0, 256]", where);
       double threads = 0.0;
       if (!ParseConfigReal(entry.values.front(), threads) || threads != std::floor(threads) || threads < 0 ||
           threads > 256) {
@@ -110,6 +120,7 @@ ScenarioFile<Config> ApplyScenarioDocument(const ConfigSchema<Config>& schema, c
       }
       for (std::size_t i = 0; i < entry.values.size(); ++i) {
         Config probe = file.base;
+        if (!key->takes_text) RefuseQuotedValue(entry, i, key->expected, where + " entry " + std::to_string(i));
         key->set(probe, entry.values[i], where + " entry " + std::to_string(i));
       }
       bool replaced = false;
@@ -121,6 +132,7 @@ ScenarioFile<Config> ApplyScenarioDocument(const ConfigSchema<Config>& schema, c
       }
       if (!replaced) file.sweep.push_back({axis, entry.values});
     } else if (const ConfigKey<Config>* key = schema.Find(entry.key)) {
+      if (!key->takes_text) RefuseQuotedValue(entry, 0, key->expected, where);
       key->set(file.base, entry.values.front(), where);
     } else {
       throw ConfigError(entry.source + ": unknown key '" + entry.key + "'; valid keys: " + valid_keys());

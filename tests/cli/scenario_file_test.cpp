@@ -107,7 +107,7 @@ TEST(ConfigLoaderTest, OutOfRangeValuesNameTheKeyAndTheRange) {
 }
 
 TEST(ConfigLoaderTest, WrongTypesAreRejected) {
-  EXPECT_TRUE(OverrideFailsWith("gp.window_size=abc", {"gp.window_size", "expected a number", "abc"}));
+  EXPECT_TRUE(OverrideFailsWith("gp.window_size=abc", {"gp.window_size", "expected an integer in [2, 1000]", "abc"}));
   EXPECT_TRUE(OverrideFailsWith("learning_rate=[0.1, 0.2]", {"learning_rate", "single value"}));
   EXPECT_TRUE(OverrideFailsWith("plant.friction.enabled=maybe", {"plant.friction.enabled", "true or false"}));
   EXPECT_TRUE(OverrideFailsWith("variant=FAST", {"variant", "FAST", "NONE, CONST, GP+CONST"}));
@@ -118,15 +118,66 @@ TEST(ConfigLoaderTest, WrongTypesAreRejected) {
   EXPECT_TRUE(FailsWith("gp: {window_size: [\n", {}, {"test.yaml", "YAML"}));
 }
 
+TEST(ConfigLoaderTest, StringsWhereNumbersAreExpectedNameTheKeyTheTextAndTheExpectedValue) {
+  EXPECT_TRUE(OverrideFailsWith("gp.window_size=abc",
+                                {"--set", "key 'gp.window_size'", "expected an integer in [2, 1000], got 'abc'"}));
+  EXPECT_TRUE(FailsWith("gp:\n  window_size: 12abc\n", {},
+                        {"test.yaml", "key 'gp.window_size'", "expected an integer in [2, 1000], got '12abc'"}));
+  EXPECT_TRUE(FailsWith("seed: 1.5\n", {}, {"test.yaml", "key 'seed'", "expected an integer in [0, ", "got '1.5'"}));
+  EXPECT_TRUE(
+      FailsWith("duration_sec: 1e400\n", {},
+                {"key 'duration_sec'", "expected a number in (0, inf), got '1e400'", "too large for a double"}));
+  EXPECT_TRUE(FailsWith("duration_sec: 1e-400\n", {}, {"key 'duration_sec'", "'1e-400'", "too close to 0"}));
+  EXPECT_TRUE(
+      FailsWith("duration_sec: 0x10\n", {},
+                {"key 'duration_sec'", "expected a number in (0, inf), got '0x10'", "write the number in decimal"}));
+  EXPECT_TRUE(FailsWith("learning_rate: [0.1]\n", {},
+                        {"key 'learning_rate'", "expected a single value (a number in [0, inf)), got the list [0.1]"}));
+  EXPECT_TRUE(FailsWith("sweep:\n  learning_rate: [0.1, abc]\n", {},
+                        {"key 'sweep.learning_rate' entry 1", "expected a number in [0, inf), got 'abc'"}));
+  EXPECT_TRUE(OverrideFailsWith("sweep.learning_rate=[0.1, abc]",
+                                {"--set", "'sweep.learning_rate' entry 1", "a number in [0, inf)", "'abc'"}));
+  EXPECT_TRUE(FailsWith("seed: 99999999999999999999\n", {}, {"key 'seed'", "an integer in [0, "}));
+  // Integers are read exactly, also written as whole reals.
+  EXPECT_EQ(testing::LoadPlanar("seed: 2147483647\n", "test.yaml").base.seed, 2147483647);
+  EXPECT_EQ(testing::LoadPlanar("gp: {window_size: 1e2}\n", "test.yaml").base.gp.window_size, 100);
+}
+
+TEST(ConfigLoaderTest, AQuotedValueIsTextNeverANumberOrABoolean) {
+  // YAML reads "0.1" as a string: a key that takes a number refuses it rather than guess.
+  EXPECT_TRUE(
+      FailsWith("learning_rate: \"0.1\"\n", {},
+                {"test.yaml", "key 'learning_rate'", "expected a number in [0, inf)", "quoted string \"0.1\""}));
+  EXPECT_TRUE(FailsWith("gp: {window_size: '20'}\n", {}, {"key 'gp.window_size'", "an integer in", "\"20\""}));
+  EXPECT_TRUE(FailsWith("log_csv: \"true\"\n", {}, {"key 'log_csv'", "expected true or false", "quoted"}));
+  EXPECT_TRUE(FailsWith("threads: \"2\"\n", {}, {"key 'threads'", "an integer in [0, 256]", "quoted"}));
+  EXPECT_TRUE(FailsWith("sweep: {seed: [1, \"2\"]}\n", {}, {"key 'sweep.seed' entry 1", "quoted string \"2\""}));
+  EXPECT_TRUE(OverrideFailsWith("learning_rate='0.1'", {"--set", "key 'learning_rate'", "quoted"}));
+  // Keys that take text or a name accept quotes, and the same value unquoted reads the same.
+  const PlanarScenarioFile quoted =
+      testing::LoadPlanar("name: \"2024\"\nvariant: \"CONST\"\nlearning_rate: 0.1\n", "test.yaml");
+  EXPECT_EQ(quoted.name, "2024");
+  EXPECT_EQ(quoted.base.variant, ControllerVariant::kConst);
+  EXPECT_EQ(quoted.base.learning_rate, 0.1);
+  EXPECT_EQ(testing::LoadPlanar("name: \"\xc3\x9c"
+                                "berpr\xc3\xbc"
+                                "fung\"\n",
+                                "test.yaml")
+                .name,
+            "\xc3\x9c"
+            "berpr\xc3\xbc"
+            "fung");
+}
+
 TEST(ConfigLoaderTest, OverridesWinOverTheFile) {
   const std::string yaml = "learning_rate: 0.3\ngp:\n  window_size: 20\n  min_points: 10\nvariant: CONST\n";
   const PlanarScenarioFile plain = testing::LoadPlanar(yaml, "test.yaml");
   EXPECT_EQ(plain.base.learning_rate, 0.3);
   EXPECT_EQ(plain.base.gp.window_size, 20);
   EXPECT_EQ(plain.base.variant, ControllerVariant::kConst);
-  const PlanarScenarioFile overridden = testing::LoadPlanar(
-      yaml, "test.yaml", {"learning_rate=0.7", "gp.window_size=30", "variant=GP+CONST", "learning_rate=0.8"});
-  EXPECT_EQ(overridden.base.learning_rate, 0.8);  // the last override wins
+  const PlanarScenarioFile overridden =
+      testing::LoadPlanar(yaml, "test.yaml", {"learning_rate=0.8", "gp.window_size=30", "variant=GP+CONST"});
+  EXPECT_EQ(overridden.base.learning_rate, 0.8);
   EXPECT_EQ(overridden.base.gp.window_size, 30);
   EXPECT_EQ(overridden.base.gp.min_points, 10);  // untouched keys keep the file's value
   EXPECT_EQ(overridden.base.variant, ControllerVariant::kGpConst);
@@ -308,6 +359,10 @@ TEST(ConfigLoaderTest, AListKeyTakesExactlyItsNumberOfValuesAndIsNoSweepAxis) {
   EXPECT_THROWS_MESSAGE(LoadList("payload: {com_m: [0.0, 0.01]}\n"), ConfigError, "list.yaml", "payload.com_m",
                         "a list of 3 numbers", "got 2");
   EXPECT_THROWS_MESSAGE(LoadList("payload: {com_m: 0.5}\n"), ConfigError, "payload.com_m", "single value");
+  EXPECT_THROWS_MESSAGE(LoadList("payload: {com_m: [0.0, \"0.01\", 0.05]}\n"), ConfigError, "payload.com_m", "entry 1",
+                        "a list of 3 numbers in [-1, 1]", "quoted string \"0.01\"");
+  EXPECT_THROWS_MESSAGE(LoadList("payload: {com_m: [0.0, 1e999, 0.05]}\n"), ConfigError, "payload.com_m", "entry 1",
+                        "expected a number in [-1, 1], got '1e999'");
   EXPECT_THROWS_MESSAGE(LoadList("", {"payload.com_m=[0, 0, 5]"}), ConfigError, "--set", "entry 2", "[-1, 1]");
   EXPECT_THROWS_MESSAGE(LoadList("", {"sweep.payload.com_m=[0, 1]"}), ConfigError, "unknown sweep axis",
                         "sweep.payload.mass_kg", testing::Lacks("sweep.payload.com_m,"));
