@@ -38,16 +38,19 @@ std::string AliasedList(const std::string& value, int uses) {
   return yaml + "]\n";
 }
 
-/// The "billion laughs": level 0 is a list of ten strings, each level a list of ten aliases of the one below,
-/// so the last of `levels` levels would expand to 10^levels strings.
-std::string NestedAliases(int levels) {
-  std::string yaml = "l0: &l0 [lol, lol, lol, lol, lol, lol, lol, lol, lol, lol]\n";
-  for (int level = 1; level < levels; ++level) {
-    const std::string below = "*l" + std::to_string(level - 1);
-    yaml += "l" + std::to_string(level) + ": &l" + std::to_string(level) + " [" + below;
-    for (int i = 1; i < 10; ++i) yaml += ", " + below;
-    yaml += "]\n";
-  }
+/// The "billion laughs" of `levels` levels: level 0 holds ten strings, each further level ten aliases of the
+/// level below, as a map (`maps`, keys a..j) or as a list; the last level would expand to 10^levels strings.
+std::string NestedAliases(int levels, bool maps) {
+  auto level = [maps](int index, const std::string& item) {
+    const std::string name = "l" + std::to_string(index);
+    std::string text = name + ": &" + name + (maps ? " {" : " [");
+    for (char key = 'a'; key < 'a' + 10; ++key) {
+      text += (key == 'a' ? "" : ", ") + (maps ? std::string(1, key) + ": " : std::string()) + item;
+    }
+    return text + (maps ? "}\n" : "]\n");
+  };
+  std::string yaml = "" + level(0, "lol");
+  for (int i = 1; i < levels; ++i) yaml += level(i, "*l" + std::to_string(i - 1));
   return yaml;
 }
 
@@ -124,16 +127,19 @@ TEST(ScenarioDocumentTest, AnAliasOfAMapOrAListIsRefused) {
 }
 
 TEST(ScenarioDocumentTest, NestedAliasesAreRefusedAtTheFirstAliasWithBoundedMemory) {
-  const std::string yaml = NestedAliases(9);  // would expand to 10^9 strings
-  EXPECT_LT(yaml.size(), 1200u);
-  std::int64_t allocations = 0;
-  {
-    testing::ScopedAllocationCounter counter;
-    EXPECT_TRUE(Refused(yaml, {}, {"test.yaml", "line 2", "alias '*l0'", "map or a list"}));
-    allocations = counter.count();
+  for (const bool maps : {true, false}) {
+    SCOPED_TRACE(maps ? "maps" : "lists");
+    const std::string yaml = NestedAliases(9, maps);  // would expand to 10^9 strings
+    EXPECT_LT(yaml.size(), 1200u);
+    std::int64_t allocations = 0;
+    {
+      testing::ScopedAllocationCounter counter;
+      EXPECT_TRUE(Refused(yaml, {}, {"test.yaml", "line 2", "alias '*l0' (anchored at line 1)", "map or a list"}));
+      allocations = counter.count();
+    }
+    // The parser and the message allocate per token of the text (a few hundred times), never per expanded node.
+    EXPECT_LT(allocations, 5000);
   }
-  // The parser and the message allocate per token of the 1.1 KB text (about 500 times), never per expanded node.
-  EXPECT_LT(allocations, 5000);
 }
 
 TEST(ScenarioDocumentTest, TextThatIsNotUtf8IsRefusedNamingTheByteAndLine) {

@@ -26,15 +26,19 @@ std::string WriteScenario(const fs::path& scratch, const std::string& name, cons
   return path.string();
 }
 
-/// The "billion laughs" of `levels` levels: ten strings, then lists of ten aliases of the level below.
-std::string NestedAliases(int levels) {
-  std::string yaml = "scenario: planar\nl0: &l0 [lol, lol, lol, lol, lol, lol, lol, lol, lol, lol]\n";
-  for (int level = 1; level < levels; ++level) {
-    const std::string below = "*l" + std::to_string(level - 1);
-    yaml += "l" + std::to_string(level) + ": &l" + std::to_string(level) + " [" + below;
-    for (int i = 1; i < 10; ++i) yaml += ", " + below;
-    yaml += "]\n";
-  }
+/// The "billion laughs" of `levels` levels: level 0 holds ten strings, each further level ten aliases of the
+/// level below, as a map (`maps`, keys a..j) or as a list; the last level would expand to 10^levels strings.
+std::string NestedAliases(int levels, bool maps) {
+  auto level = [maps](int index, const std::string& item) {
+    const std::string name = "l" + std::to_string(index);
+    std::string text = name + ": &" + name + (maps ? " {" : " [");
+    for (char key = 'a'; key < 'a' + 10; ++key) {
+      text += (key == 'a' ? "" : ", ") + (maps ? std::string(1, key) + ": " : std::string()) + item;
+    }
+    return text + (maps ? "}\n" : "]\n");
+  };
+  std::string yaml = "scenario: planar\n" + level(0, "lol");
+  for (int i = 1; i < levels; ++i) yaml += level(i, "*l" + std::to_string(i - 1));
   return yaml;
 }
 
@@ -75,7 +79,7 @@ TEST_F(ScenarioLoadingCliTest, KeysGivenTwiceAreUsageErrorsNamingTheKeyAndBothLi
 }
 
 TEST_F(ScenarioLoadingCliTest, NestedAliasesAreAUsageErrorNamingTheAlias) {
-  const std::string yaml = NestedAliases(9);  // 1.1 KB that would expand to 10^9 strings
+  const std::string yaml = NestedAliases(9, true);  // 0.8 KB that would expand to 10^9 strings
   ASSERT_LT(yaml.size(), 1200u);
   const std::string path = WriteScenario(scratch_, "laughs.yaml", yaml);
   ExpectRefused(Invoke({"run", path, "--quiet"}), {path, "line 3", "alias '*l0'", "map or a list"}, "laughs");
