@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -166,7 +167,10 @@ TEST_F(ShardedSweepTest, MergeRefusesMissingRepeatedForeignAndOverlappingShards)
 
   // A shard of another sweep (another duration), and one of another split.
   const fs::path other = scratch_ / "other";
-  Run(kPlanarSweep, {"--set", "duration_sec=0.1", "--shard", "3/3", "--out", other.string()});
+  std::vector<std::string> shorter = kPlanarSweep;
+  std::replace(shorter.begin(), shorter.end(), std::string("duration_sec=0.2"), std::string("duration_sec=0.1"));
+  ASSERT_NE(shorter, kPlanarSweep);
+  Run(shorter, {"--shard", "3/3", "--out", other.string()});
   ExpectMergeRefused({PlanarShard(1), PlanarShard(2), other},
                      {other.string() + ": not a shard of the same sweep as", "'config.duration_sec'"});
   const fs::path halves = scratch_ / "halves";
