@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "diagrams/kuka/kuka_config_schema.h"
@@ -39,7 +40,9 @@ TEST(KukaScenarioTest, PerJointMetricsAverageToTheTotalsAndTheCsvLogHasEveryTick
   KukaConfig config = ShortRun(ControllerVariant::kGpConst);
   config.duration_sec = 0.2;
   config.log_csv = true;
-  const KukaRunResult r = KukaScenario(config).Run();
+  std::ostringstream stream;
+  const KukaRunResult r = KukaScenario(config).Run(&stream);
+  const std::string csv_log = stream.str();
   ASSERT_EQ(r.tracking_error_acceleration_per_joint.size(), 7);
   ASSERT_EQ(r.mean_abs_offset_per_joint.size(), 7);
   ASSERT_EQ(r.mean_abs_gp_feedforward_per_joint.size(), 7);
@@ -48,17 +51,15 @@ TEST(KukaScenarioTest, PerJointMetricsAverageToTheTotalsAndTheCsvLogHasEveryTick
   EXPECT_NEAR(r.mean_abs_offset_per_joint.mean(), r.mean_abs_offset, 1e-12);
   EXPECT_NEAR(r.mean_abs_gp_feedforward_per_joint.mean(), r.mean_abs_gp_feedforward, 1e-12);
   // Header + rows 0..200 (each tick and the state after the last).
-  const std::string header = r.csv_log.substr(0, r.csv_log.find('\n'));
+  const std::string header = csv_log.substr(0, csv_log.find('\n'));
   for (const char* column :
        {"time_sec", "q[6]", "qdot[0]", "goal[3]", "qdd_desired[6]", "qdd_true[0]", "w[6]", "psi[6]"}) {
     EXPECT_NE(header.find(column), std::string::npos) << column << " in " << header;
   }
-  EXPECT_EQ(std::count(r.csv_log.begin(), r.csv_log.end(), '\n'), 1 + 201);
-  // Without the flag the result carries no log; without a GP no per-joint Psi.
-  config.log_csv = false;
+  EXPECT_EQ(std::count(csv_log.begin(), csv_log.end(), '\n'), 1 + 201);
+  // Without a GP no per-joint Psi.
   config.variant = ControllerVariant::kConst;
   const KukaRunResult quiet = KukaScenario(config).Run();
-  EXPECT_TRUE(quiet.csv_log.empty());
   EXPECT_EQ(quiet.mean_abs_gp_feedforward_per_joint.size(), 0);
 }
 

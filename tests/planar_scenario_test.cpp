@@ -93,11 +93,20 @@ double MeanAbs(const Csv& csv, const std::string& a, const std::string& b = "") 
 
 bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
 
+/// Runs `config` with its CSV log streamed into `csv`.
+PlanarRunResult RunLogged(const PlanarConfig& config, std::string& csv) {
+  std::ostringstream stream;
+  const PlanarRunResult result = PlanarScenario(config).Run(&stream);
+  csv = stream.str();
+  return result;
+}
+
 TEST(PlanarScenarioTest, SameSeedReproducesEveryMetricAndAnotherSeedChangesTheNoise) {
   PlanarConfig config = Config(ControllerVariant::kGpConst, 0.5, 1e-4, 3);
   config.log_csv = true;
-  const PlanarRunResult a = PlanarScenario(config).Run();
-  const PlanarRunResult b = PlanarScenario(config).Run();
+  std::string csv_a, csv_b, csv_c;
+  const PlanarRunResult a = RunLogged(config, csv_a);
+  const PlanarRunResult b = RunLogged(config, csv_b);
   EXPECT_TRUE(SameBits(a.tracking_error_position, b.tracking_error_position));
   EXPECT_TRUE(SameBits(a.tracking_error_acceleration, b.tracking_error_acceleration));
   EXPECT_TRUE(SameBits(a.mean_abs_offset, b.mean_abs_offset));
@@ -109,12 +118,12 @@ TEST(PlanarScenarioTest, SameSeedReproducesEveryMetricAndAnotherSeedChangesTheNo
   EXPECT_EQ(a.rejected_hyperparameter_updates, b.rejected_hyperparameter_updates);
   EXPECT_EQ(a.ticks, b.ticks);
   EXPECT_EQ(a.integrator_steps, b.integrator_steps);
-  EXPECT_EQ(a.csv_log, b.csv_log);  // the whole trajectory, not only its means
+  EXPECT_EQ(csv_a, csv_b);  // the whole trajectory, not only its means
 
   config.seed = 4;
-  const PlanarRunResult c = PlanarScenario(config).Run();
+  const PlanarRunResult c = RunLogged(config, csv_c);
   EXPECT_NE(c.tracking_error_position, a.tracking_error_position);
-  EXPECT_NE(c.csv_log, a.csv_log);
+  EXPECT_NE(csv_c, csv_a);
   // The same seed on a fresh scenario object again reproduces run a (no state leaks between runs).
   config.seed = 3;
   const PlanarScenario scenario(config);
@@ -158,9 +167,10 @@ TEST(PlanarScenarioTest, GpHalvesTheTrackingErrorAndReducesTheOffsetAtLowNoise) 
 TEST(PlanarScenarioTest, MetricsAreTheMeansOfTheLoggedSignals) {
   PlanarConfig config = Config(ControllerVariant::kGpConst, 0.3, 1e-4, 2);
   config.log_csv = true;
-  const PlanarRunResult result = PlanarScenario(config).Run();
-  ASSERT_FALSE(result.csv_log.empty());
-  Csv csv = ParseCsv(result.csv_log);
+  std::string text;
+  const PlanarRunResult result = RunLogged(config, text);
+  ASSERT_FALSE(text.empty());
+  Csv csv = ParseCsv(text);
   // Rows of ticks 0..500: the 500 control ticks of 5 s at 100 Hz and the state after the last one.
   ASSERT_EQ(csv.rows, 501u);
   EXPECT_NEAR(csv["time_sec"].back(), 5.0, 1e-12);
@@ -208,8 +218,9 @@ TEST(PlanarScenarioTest, MetricsAreTheMeansOfTheLoggedSignals) {
 TEST(PlanarScenarioTest, StartIsConsistentWithTheReference) {
   PlanarConfig config = Config(ControllerVariant::kConst, 0.5, 0.0);
   config.log_csv = true;
-  const PlanarRunResult result = PlanarScenario(config).Run();
-  const Csv csv = ParseCsv(result.csv_log);
+  std::string text;
+  RunLogged(config, text);
+  const Csv csv = ParseCsv(text);
   ASSERT_GT(csv.rows, 2u);
   const Reference ref = FigureEight(0.0);
   for (int j = 0; j < 2; ++j) {

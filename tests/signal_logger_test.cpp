@@ -4,6 +4,9 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <limits>
+#include <new>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -149,6 +152,37 @@ TEST(SignalLoggerTest, RecordDoesNotAllocate) {
   EXPECT_EQ(allocations, 0);
   EXPECT_EQ(log.rows(), 100);
   EXPECT_EQ(log.dropped(), 20);
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+#define IDLEARN_TEST_HUGE_ALLOCATIONS 0  // AddressSanitizer reports an allocation this large instead of throwing
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define IDLEARN_TEST_HUGE_ALLOCATIONS 0
+#endif
+#endif
+#ifndef IDLEARN_TEST_HUGE_ALLOCATIONS
+#define IDLEARN_TEST_HUGE_ALLOCATIONS 1
+#endif
+
+TEST(SignalLoggerTest, ALogThatDoesNotFitInMemoryThrowsAndLeavesAValidLogBehind) {
+#if IDLEARN_TEST_HUGE_ALLOCATIONS
+  // 2^31 - 1 rows of 1 + 2 values: 48 GiB, more than any test machine has (the old logger's failed resize left a
+  // dangling buffer that its destructor freed a second time).
+  Rig rig;
+  std::optional<SignalLogger> log;
+  try {
+    log.emplace(std::numeric_limits<int>::max());
+  } catch (const std::bad_alloc&) {
+    SUCCEED() << "even the time column did not fit";
+    return;
+  }
+  EXPECT_THROW(log->AddSignal(rig.block->output("a"), "a"), std::bad_alloc);
+  EXPECT_EQ(log->rows(), 0);
+  log.reset();  // destroys the log: no double free
+#else
+  GTEST_SKIP() << "AddressSanitizer does not return from an allocation of this size";
+#endif
 }
 
 TEST(SignalLoggerTest, RejectsMisuse) {

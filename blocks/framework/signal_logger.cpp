@@ -10,7 +10,14 @@ namespace idlearn {
 
 SignalLogger::SignalLogger(int capacity) : capacity_(capacity) {
   if (capacity < 1) throw std::invalid_argument("SignalLogger: capacity must be >= 1");
-  data_.resize(capacity_, width_);
+  Reallocate();
+}
+
+void SignalLogger::Reallocate() {
+  // A new matrix swapped in, never data_.resize(): if the allocation fails, data_ keeps its valid buffer
+  // (Eigen's resize frees the old buffer first and would leave a dangling pointer behind a failed one).
+  Eigen::MatrixXd grown(capacity_, width_);
+  data_.swap(grown);
 }
 
 void SignalLogger::AddSignal(OutputPort port, const std::string& label) {
@@ -22,7 +29,7 @@ void SignalLogger::AddSignal(OutputPort port, const std::string& label) {
   const int width = port.block->output_size(port.index);
   signals_.push_back({port, label, width, width_});
   width_ += width;
-  data_.resize(capacity_, width_);
+  Reallocate();
 }
 
 void SignalLogger::Record(const Context& context) {

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Records chosen output ports at every tick into memory sized for the whole run.
+/// Records chosen output ports at every tick into memory sized for the whole run (for runs of a known,
+/// modest length; CsvSignalStream streams a log of any length to a file instead).
 
 #include <Eigen/Core>
 #include <string>
@@ -17,9 +18,12 @@ namespace idlearn {
 class SignalLogger {
  public:
   /// `capacity` >= 1 rows (e.g. the number of ticks of the run).
+  /// Throws std::invalid_argument for capacity < 1 and std::bad_alloc (leaving nothing behind) if the rows
+  /// do not fit in memory.
   explicit SignalLogger(int capacity);
 
-  /// Logs `port` under the column prefix `label` (columns label[0], label[1], ...). Before recording.
+  /// Logs `port` under the column prefix `label` (columns label[0], label[1], ...). Before recording. Throws
+  /// std::bad_alloc with the log unchanged if the wider rows do not fit in memory.
   void AddSignal(OutputPort port, const std::string& label);
   /// Appends the current values of every logged port (called from a Simulator monitor).
   void Record(const Context& context);
@@ -37,6 +41,8 @@ class SignalLogger {
   std::string ToCsv() const;
 
  private:
+  void Reallocate();
+
   struct LoggedSignal {
     OutputPort port;
     std::string label;

@@ -1,19 +1,20 @@
 #include "blocks/framework/tick_timing.h"
 
 #include <chrono>
-#include <vector>
 
 namespace idlearn {
 
-SampleSummary StepAndTime(Simulator& simulator, std::int64_t ticks) {
-  std::vector<double> tick_us(static_cast<std::size_t>(ticks > 0 ? ticks : 0));
-  for (std::int64_t k = 0; k < ticks; ++k) {
+std::int64_t StepAndTime(Simulator& simulator, std::int64_t ticks, LogSpacedHistogram& durations,
+                         const std::function<bool()>& stop) {
+  std::int64_t steps = 0;
+  while (steps < ticks) {
     const auto start = std::chrono::steady_clock::now();
     simulator.Step();
-    tick_us[static_cast<std::size_t>(k)] =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    durations.Add(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+    ++steps;
+    if (stop && stop()) break;
   }
-  return SummarizeSamples(tick_us);
+  return steps;
 }
 
 }  // namespace idlearn

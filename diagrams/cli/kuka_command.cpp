@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "diagrams/cli/merged_sweep.h"
+#include "diagrams/cli/streamed_log_file.h"
 #include "diagrams/cli/sweep_command.h"
 #include "diagrams/kuka/kuka_config_schema.h"
 #include "diagrams/kuka/kuka_scenario.h"
@@ -15,11 +16,11 @@
 namespace idlearn {
 namespace {
 
-std::string RunFileName(std::size_t index, const KukaRunResult& r) {
-  std::string variant = VariantName(r.config.variant);
+std::string RunFileName(std::size_t index, const KukaConfig& config) {
+  std::string variant = VariantName(config.variant);
   std::replace(variant.begin(), variant.end(), '+', '_');
-  return fmt::format("run{:04d}_policy{}_{}_lr{:g}_seed{}.csv", index, r.config.policy, variant, r.config.learning_rate,
-                     r.config.seed);
+  return fmt::format("run{:04d}_policy{}_{}_lr{:g}_seed{}.csv", index, config.policy, variant, config.learning_rate,
+                     config.seed);
 }
 
 }  // namespace
@@ -32,12 +33,15 @@ int RunKukaDocument(const ScenarioDocument& document, const std::string& source,
   const KukaScenarioFile file = LoadKukaScenarioFile(document, source);
   const std::string out_dir = OutputFolder(file.name, options);
   const SweepResults<KukaRunResult> results = RunScenarioSweep<KukaRunResult>(
-      KukaConfigSchema(), file, options, [](const KukaConfig& config) { return KukaScenario(config).Run(); });
+      KukaConfigSchema(), file, options, [&](const KukaConfig& config, std::size_t index) {
+        if (!config.log_csv) return KukaScenario(config).Run();
+        // The log is streamed to its file as the run goes (memory does not grow with the run's length).
+        StreamedLogFile log(out_dir + "/" + RunFileName(index, config));
+        const KukaRunResult result = KukaScenario(config).Run(&log.stream());
+        log.Commit();
+        return result;
+      });
   std::vector<std::pair<std::string, std::string>> outputs;
-  for (std::size_t i = 0; i < results.runs.size(); ++i) {
-    const auto& r = results.runs[i];
-    if (r.config.log_csv) outputs.emplace_back(RunFileName(results.run_indices[i], r), r.csv_log);
-  }
   const std::string table = KukaTableMarkdown(file, results.runs);
   outputs.emplace_back("summary.json", KukaSummaryJson(file, results));
   outputs.emplace_back("table.md", table);

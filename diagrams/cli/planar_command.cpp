@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "diagrams/cli/merged_sweep.h"
+#include "diagrams/cli/streamed_log_file.h"
 #include "diagrams/cli/sweep_command.h"
 #include "diagrams/planar/planar_config_schema.h"
 #include "diagrams/planar/planar_scenario.h"
@@ -15,11 +16,11 @@
 namespace idlearn {
 namespace {
 
-std::string RunFileName(std::size_t index, const PlanarRunResult& r) {
-  std::string variant = VariantName(r.config.variant);
+std::string RunFileName(std::size_t index, const PlanarConfig& config) {
+  std::string variant = VariantName(config.variant);
   std::replace(variant.begin(), variant.end(), '+', '_');
-  return fmt::format("run{:04d}_{}_lr{:g}_noise{:g}_seed{}.csv", index, variant, r.config.learning_rate,
-                     r.config.noise_std, r.config.seed);
+  return fmt::format("run{:04d}_{}_lr{:g}_noise{:g}_seed{}.csv", index, variant, config.learning_rate, config.noise_std,
+                     config.seed);
 }
 
 }  // namespace
@@ -32,12 +33,15 @@ int RunPlanarDocument(const ScenarioDocument& document, const std::string& sourc
   const PlanarScenarioFile file = LoadPlanarScenarioFile(document, source);
   const std::string out_dir = OutputFolder(file.name, options);
   const SweepResults<PlanarRunResult> results = RunScenarioSweep<PlanarRunResult>(
-      PlanarConfigSchema(), file, options, [](const PlanarConfig& config) { return PlanarScenario(config).Run(); });
+      PlanarConfigSchema(), file, options, [&](const PlanarConfig& config, std::size_t index) {
+        if (!config.log_csv) return PlanarScenario(config).Run();
+        // The log is streamed to its file as the run goes (memory does not grow with the run's length).
+        StreamedLogFile log(out_dir + "/" + RunFileName(index, config));
+        const PlanarRunResult result = PlanarScenario(config).Run(&log.stream());
+        log.Commit();
+        return result;
+      });
   std::vector<std::pair<std::string, std::string>> outputs;
-  for (std::size_t i = 0; i < results.runs.size(); ++i) {
-    const auto& r = results.runs[i];
-    if (r.config.log_csv) outputs.emplace_back(RunFileName(results.run_indices[i], r), r.csv_log);
-  }
   const std::string table = TableMarkdown(file, results.runs);
   outputs.emplace_back("summary.json", SummaryJson(file, results));
   outputs.emplace_back("table.md", table);

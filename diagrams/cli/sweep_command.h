@@ -49,10 +49,10 @@ inline std::string OutputFolder(const std::string& name, const RunOptions& optio
 }
 
 /// Runs every configuration of `file`'s sweep (or, with `options.shard`, the shard's runs of it) with `run`
-/// (Config -> Result) on the threads `options` and the file ask for, reporting progress on stderr (unless
-/// quiet). Throws ConfigError naming `--shard` before running anything if the shard's N exceeds the number
-/// of runs. A run that throws stops the sweep; its error is rethrown as std::runtime_error naming the run's
-/// swept values.
+/// ((Config, index of the run in the full sweep) -> Result) on the threads `options` and the file ask for,
+/// reporting progress on stderr (unless quiet). Throws ConfigError naming `--shard` before running anything
+/// if the shard's N exceeds the number of runs. A run that throws stops the sweep; its error is rethrown as
+/// std::runtime_error naming the run's swept values.
 template <class Result, class Config, class Run>
 SweepResults<Result> RunScenarioSweep(const ConfigSchema<Config>& schema, const ScenarioFile<Config>& file,
                                       const RunOptions& options, Run run) {
@@ -77,17 +77,20 @@ SweepResults<Result> RunScenarioSweep(const ConfigSchema<Config>& schema, const 
   std::cerr << fmt::format("idlearn: scenario '{}': {}run(s) on {} thread(s)\n", file.name, shard, results.workers);
   ProgressLine progress(stderr, ProgressLine::IsTerminal(stderr));
   const auto start = std::chrono::steady_clock::now();
-  const auto named_run = [&](const Config& config) {
-    try {
-      return run(config);
-    } catch (const std::exception& e) {
-      const std::string values = SweptValues(schema, file, config);
-      throw std::runtime_error(values.empty() ? std::string(e.what()) : "run " + values + ": " + e.what());
-    }
-  };
-  results.runs = RunSweep<Result>(configs, results.workers, named_run, [&](int done, int total) {
-    if (!options.quiet) progress.Report(done, total);
-  });
+  results.runs.resize(configs.size());
+  RunParallel(
+      configs.size(), results.workers,
+      [&](std::size_t i) {
+        try {
+          results.runs[i] = run(configs[i], results.run_indices[i]);
+        } catch (const std::exception& e) {
+          const std::string values = SweptValues(schema, file, configs[i]);
+          throw std::runtime_error(values.empty() ? std::string(e.what()) : "run " + values + ": " + e.what());
+        }
+      },
+      [&](int done, int total) {
+        if (!options.quiet) progress.Report(done, total);
+      });
   results.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return results;
 }

@@ -55,7 +55,7 @@ struct KukaConfig {
   /// fitted_model.urdf of `idlearn fit-rbd`; empty = KukaLwr4Chain(). The true arm is always KukaLwr4Chain().
   std::string model_urdf;
 
-  bool log_csv = false;  ///< keep the per-tick log as CSV text in the result (written as DIR/runNNNN_*.csv)
+  bool log_csv = false;  ///< stream the per-tick log to DIR/runNNNN_*.csv as the run goes
 
   GaussianProcessErrorModel::Params gp;  ///< window, kappa, epsilon, steps, bounds
   IntegratorSettings integrator;         ///< SUNDIALS method for the arm

@@ -9,15 +9,18 @@
 #include "diagrams/integrator_config_keys.h"
 #include "diagrams/kuka/kuka_disturbance_keys.h"
 #include "diagrams/kuka/kuka_policies.h"
+#include "diagrams/run_length_limits.h"
 #include "plants/provided_robots.h"
 
 namespace idlearn {
 namespace {
 
 void CheckKukaCombination(const KukaConfig& c, const std::string& source) {
-  const double ticks = c.duration_sec / c.control_period_sec;
-  if (ticks > 1e8) throw ConfigError(source + ": duration_sec / control_period_sec must be <= 1e8 ticks");
-  if (ticks < 2) throw ConfigError(source + ": duration_sec must be at least two control periods");
+  const std::int64_t ticks = CheckRunTicks(c.duration_sec, c.control_period_sec, 2, source);
+  // A row: time, q, qdot, goal, qdd_desired, qdd_measured, qdd_true, tau [, w] [, psi] of the 7 joints.
+  const int logged_signals =
+      7 + (c.variant != ControllerVariant::kNone ? 1 : 0) + (c.variant == ControllerVariant::kGpConst ? 1 : 0);
+  CheckCsvLogSize(c.log_csv, ticks, 1 + kKukaJoints * logged_signals, source);
   if (!c.model_urdf.empty()) {
     try {
       const RigidBodyChain model = LoadRobotChain(c.model_urdf);

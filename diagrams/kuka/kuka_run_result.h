@@ -37,7 +37,6 @@ struct KukaRunResult {
   double tick_median_us = 0.0;    ///< median wall time of one Simulator::Step [us]
   double tick_p99_us = 0.0;
   double tick_max_us = 0.0;
-  std::string csv_log;  ///< the per-tick log (time, q, goal, qdd_*, tau, w, psi) if config.log_csv
 };
 
 }  // namespace idlearn

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,7 +18,7 @@
 #include "plants/chain_inverse_dynamics_model.h"
 #include "plants/kuka_lwr4_model.h"
 #include "plants/provided_robots.h"
-#include "solvers/percentiles.h"
+#include "solvers/running_abs_statistics.h"
 
 namespace idlearn {
 namespace {
@@ -132,59 +133,76 @@ void KukaScenario::SetInitialConditions(Context& context) const {
   context.SetRandomSeed(static_cast<std::uint64_t>(config_.seed));
 }
 
-KukaRunResult KukaScenario::Run() const {
+KukaRunResult KukaScenario::Run(std::ostream* csv_log) const {
   const auto start = std::chrono::steady_clock::now();
   SimulatorOptions options;
   options.integrator = config_.integrator;
-  LoggedSimulation simulation(
-      *diagram_, options, static_cast<std::int64_t>(std::llround(config_.duration_sec / config_.control_period_sec)));
+  const auto ticks = static_cast<std::int64_t>(std::llround(config_.duration_sec / config_.control_period_sec));
+  LoggedSimulation simulation(*diagram_, options, ticks, csv_log);
   SetInitialConditions(simulation.context());
-  simulation.Log(plant_->output("q"), "q");
+  const OutputPort q = plant_->output("q");
+  const OutputPort w = offset_ ? offset_->output("w") : OutputPort{};
+  const OutputPort psi = gp_ ? gp_->output("psi") : OutputPort{};
+  simulation.Log(q, "q");
   simulation.Log(plant_->output("qdot"), "qdot");
   simulation.Log(goal_, "goal");
   simulation.Log(desired_acceleration_, "qdd_desired");
   simulation.Log(measured_acceleration_, "qdd_measured");
   simulation.Log(true_acceleration_, "qdd_true");
   simulation.Log(torque_, "tau");
-  if (offset_) simulation.Log(offset_->output("w"), "w");
-  if (gp_) simulation.Log(gp_->output("psi"), "psi");
-  const SampleSummary tick = simulation.Run();
-  const SignalLogger& log = simulation.log();
-  const std::int64_t ticks = simulation.ticks();
+  if (offset_) simulation.Log(w, "w");
+  if (gp_) simulation.Log(psi, "psi");
+
+  // The metrics, accumulated tick by tick: over the control ticks 0..K-1, the accelerations of tick k from the
+  // evaluation of tick k+1 (1..K).
+  const int n = kKukaJoints;
+  RunningAbsStatistics acceleration_error(n), measured_acceleration_error(n), position_error(n), torque(n), offset(n),
+      feedforward(n);
+  Eigen::VectorXd previous_desired = Eigen::VectorXd::Zero(n);
+  simulation.AddMonitor([&](const Context& context) {
+    const std::int64_t k = context.tick();
+    // qdd at tick k+1 is the acceleration of tick k: pair it with the desired value of tick k.
+    if (k > 0) {
+      acceleration_error.AddDifference(previous_desired, context.output(true_acceleration_));
+      measured_acceleration_error.AddDifference(previous_desired, context.output(measured_acceleration_));
+    }
+    if (k >= ticks) return;
+    previous_desired = context.output(desired_acceleration_);
+    position_error.AddDifference(context.output(q), context.output(goal_));
+    torque.Add(context.output(torque_));
+    if (offset_) offset.Add(context.output(w));
+    if (gp_) feedforward.Add(context.output(psi));
+  });
+  const SimulationOutcome outcome = simulation.Run();
+  if (outcome.failure) throw std::runtime_error(*outcome.failure);
 
   KukaRunResult result;
   result.config = config_;
   result.ticks = ticks;
-  // qdd at tick k+1 is the acceleration of tick k: pair it with the desired value of tick k (ticks 0..K-1).
-  const auto desired = log.Signal("qdd_desired").topRows(ticks);
-  const Eigen::MatrixXd acceleration_error = (desired - log.Signal("qdd_true").middleRows(1, ticks)).cwiseAbs();
-  result.tracking_error_acceleration = acceleration_error.mean();
-  result.tracking_error_acceleration_per_joint = acceleration_error.colwise().mean().transpose();
-  result.tracking_error_acceleration_measured =
-      (desired - log.Signal("qdd_measured").middleRows(1, ticks)).cwiseAbs().mean();
-  result.tracking_error_position =
-      (log.Signal("q").topRows(ticks) - log.Signal("goal").topRows(ticks)).cwiseAbs().mean();
-  result.max_abs_torque = log.Signal("tau").topRows(ticks).cwiseAbs().maxCoeff();
+  result.tracking_error_acceleration = acceleration_error.Mean();
+  result.tracking_error_acceleration_per_joint = acceleration_error.MeanPerComponent();
+  result.tracking_error_acceleration_measured = measured_acceleration_error.Mean();
+  result.tracking_error_position = position_error.Mean();
+  result.max_abs_torque = torque.Max();
   const Context& context = simulation.simulator().context();
   if (offset_) {
-    result.mean_abs_offset = log.Signal("w").topRows(ticks).cwiseAbs().mean();
-    result.mean_abs_offset_per_joint = log.Signal("w").topRows(ticks).cwiseAbs().colwise().mean().transpose();
+    result.mean_abs_offset = offset.Mean();
+    result.mean_abs_offset_per_joint = offset.MeanPerComponent();
     result.rejected_samples += offset_->RejectedSamples(context);
   }
   if (gp_) {
-    result.mean_abs_gp_feedforward = log.Signal("psi").topRows(ticks).cwiseAbs().mean();
-    result.mean_abs_gp_feedforward_per_joint = log.Signal("psi").topRows(ticks).cwiseAbs().colwise().mean().transpose();
+    result.mean_abs_gp_feedforward = feedforward.Mean();
+    result.mean_abs_gp_feedforward_per_joint = feedforward.MeanPerComponent();
     result.rejected_samples += gp_->RejectedSamples(context);
     result.accepted_hyperparameter_updates = gp_->AcceptedUpdates(context);
     result.rejected_hyperparameter_updates = gp_->RejectedUpdates(context);
   }
-  if (config_.log_csv) result.csv_log = log.ToCsv();
   result.policy_switches = sequencer_->Switches(context);
   result.timeouts = sequencer_->Timeouts(context);
   result.joint_limit_violations = limits_->ViolationTicks(context);
-  result.tick_median_us = tick.median;
-  result.tick_p99_us = tick.p99;
-  result.tick_max_us = tick.max;
+  result.tick_median_us = outcome.tick_us.median;
+  result.tick_p99_us = outcome.tick_us.p99;
+  result.tick_max_us = outcome.tick_us.max;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.real_time_factor = config_.duration_sec / result.wall_seconds;
   return result;

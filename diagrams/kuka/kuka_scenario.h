@@ -2,6 +2,7 @@
 /// @file
 /// The paper's KUKA LWR 4+ study (Section IV-B) in simulation as a diagram, and one run of it.
 
+#include <iosfwd>
 #include <memory>
 
 #include "blocks/finite_difference_estimator.h"
@@ -29,8 +30,10 @@ class KukaScenario {
   const Diagram& diagram() const { return *diagram_; }
   /// Plant at rest at the home posture, difference histories at rest, the noise seed.
   void SetInitialConditions(Context& context) const;
-  /// Simulates config.duration_sec and measures.
-  KukaRunResult Run() const;
+  /// Simulates config.duration_sec and measures (metrics accumulated tick by tick: the memory does not grow
+  /// with the duration). Writes the per-tick CSV log (time, q, qdot, goal, qdd_desired, qdd_measured,
+  /// qdd_true, tau[, w][, psi]; rows 0..ticks) to `csv_log` as the run goes if it is not null.
+  KukaRunResult Run(std::ostream* csv_log = nullptr) const;
 
  private:
   KukaConfig config_;

@@ -34,7 +34,7 @@ struct PlanarConfig {
   PlanarPointMassPlant::Params plant;    ///< true M = 5 I plus unmodelled friction (eq. 12)
   GaussianProcessErrorModel::Params gp;  ///< window, kappa, epsilon, steps, bounds
   IntegratorSettings integrator;         ///< SUNDIALS method for the plant
-  bool log_csv = false;                  ///< keep the per-tick log as CSV text in the result
+  bool log_csv = false;                  ///< stream the per-tick log to DIR/runNNNN_*.csv as the run goes
 };
 
 }  // namespace idlearn

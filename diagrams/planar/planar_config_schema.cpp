@@ -8,6 +8,7 @@
 
 #include "diagrams/gaussian_process_config_keys.h"
 #include "diagrams/integrator_config_keys.h"
+#include "diagrams/run_length_limits.h"
 
 namespace idlearn {
 namespace {
@@ -16,13 +17,11 @@ void CheckPlanarCombination(const PlanarConfig& c, const std::string& source) {
   if (c.plant.friction.static_friction < c.plant.friction.coulomb) {
     throw ConfigError(source + ": key 'plant.friction.static' must be >= plant.friction.coulomb");
   }
-  const double ticks = c.duration_sec / c.control_period_sec;
-  if (ticks > 1e8) throw ConfigError(source + ": duration_sec / control_period_sec must be <= 1e8 ticks");
-  if (std::llround(ticks) < 1) {
-    throw ConfigError(
-        source + ": key 'duration_sec' (" + FormatConfigReal(c.duration_sec) +
-        ") must be at least one control period (control_period_sec = " + FormatConfigReal(c.control_period_sec) + ")");
-  }
+  const std::int64_t ticks = CheckRunTicks(c.duration_sec, c.control_period_sec, 1, source);
+  // A row: time, q_ref, q, qdot, qdd_desired, qdd_actual, tau [, w] [, psi] of the two joints.
+  const int logged_signals =
+      6 + (c.variant != ControllerVariant::kNone ? 1 : 0) + (c.variant == ControllerVariant::kGpConst ? 1 : 0);
+  CheckCsvLogSize(c.log_csv, ticks, 1 + 2 * logged_signals, source);
 }
 
 ConfigSchema<PlanarConfig> MakePlanarConfigSchema() {

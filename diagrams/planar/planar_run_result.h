@@ -27,7 +27,6 @@ struct PlanarRunResult {
   double tick_p99_us = 0.0;
   double tick_max_us = 0.0;
   std::int64_t integrator_steps = 0;
-  std::string csv_log;  ///< the per-tick log if config.log_csv
 };
 
 }  // namespace idlearn

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ostream>
+#include <stdexcept>
 #include <vector>
 
 #include "blocks/adder.h"
@@ -11,7 +13,7 @@
 #include "blocks/models/diagonal_inertia_model.h"
 #include "blocks/rbd_feedforward.h"
 #include "blocks/tracking_policy.h"
-#include "solvers/percentiles.h"
+#include "solvers/running_abs_statistics.h"
 
 namespace idlearn {
 namespace {
@@ -80,12 +82,12 @@ void PlanarScenario::SetInitialConditions(Context& context) const {
   context.SetRandomSeed(static_cast<std::uint64_t>(config_.seed));
 }
 
-PlanarRunResult PlanarScenario::Run() const {
+PlanarRunResult PlanarScenario::Run(std::ostream* csv_log) const {
   const auto start = std::chrono::steady_clock::now();
   SimulatorOptions options;
   options.integrator = config_.integrator;
-  LoggedSimulation simulation(
-      *diagram_, options, static_cast<std::int64_t>(std::llround(config_.duration_sec / config_.control_period_sec)));
+  const auto ticks = static_cast<std::int64_t>(std::llround(config_.duration_sec / config_.control_period_sec));
+  LoggedSimulation simulation(*diagram_, options, ticks, csv_log);
   SetInitialConditions(simulation.context());
   // Rows 0..ticks: every control tick, and the state the last command led to.
   simulation.Log(trajectory_->output("q_ref"), "q_ref");
@@ -96,42 +98,52 @@ PlanarRunResult PlanarScenario::Run() const {
   simulation.Log(torque_, "tau");
   if (offset_) simulation.Log(offset_->output("w"), "w");
   if (gp_) simulation.Log(gp_->output("psi"), "psi");
-  const SampleSummary tick = simulation.Run();
-  const SignalLogger& log = simulation.log();
-  const std::int64_t ticks = simulation.ticks();
+
+  // The metrics, accumulated tick by tick over the control ticks 0..ticks-1 (the final evaluation is the
+  // state after them).
+  const OutputPort q_ref = trajectory_->output("q_ref");
+  const OutputPort q = plant_->output("q");
+  const OutputPort w = offset_ ? offset_->output("w") : OutputPort{};
+  const OutputPort gp_psi = gp_ ? gp_->output("psi") : OutputPort{};
+  RunningAbsStatistics position_error(kJoints), acceleration_error(kJoints), offset(kJoints), psi(kJoints);
+  Eigen::VectorXd previous_desired = Eigen::VectorXd::Zero(kJoints);
+  simulation.AddMonitor([&](const Context& context) {
+    const std::int64_t k = context.tick();
+    if (k >= ticks) return;
+    position_error.AddDifference(context.output(q_ref), context.output(q));
+    // qdd_actual at tick k is the acceleration of tick k-1: pair it with the desired value of tick k-1.
+    if (k > 0) acceleration_error.AddDifference(previous_desired, context.output(actual_acceleration_));
+    previous_desired = context.output(desired_acceleration_);
+    if (offset_) offset.Add(context.output(w));
+    if (gp_) psi.Add(context.output(gp_psi));
+  });
+  const SimulationOutcome outcome = simulation.Run();
+  if (outcome.failure) throw std::runtime_error(*outcome.failure);
   const Simulator& simulator = simulation.simulator();
 
   PlanarRunResult result;
   result.config = config_;
   result.ticks = ticks;
-  // The metrics average over the control ticks 0..ticks-1 (the final row is the state after them).
-  const auto position_error = (log.Signal("q_ref").topRows(ticks) - log.Signal("q").topRows(ticks)).cwiseAbs();
-  result.tracking_error_position = position_error.mean();
-  result.max_abs_position_error = position_error.maxCoeff();
-  // qdd_actual at tick k is the acceleration of tick k-1: pair it with the desired value of tick k-1.
-  const auto desired = log.Signal("qdd_desired").topRows(ticks);
-  const auto actual = log.Signal("qdd_actual").topRows(ticks);
-  if (ticks > 1) {
-    result.tracking_error_acceleration = (desired.topRows(ticks - 1) - actual.bottomRows(ticks - 1)).cwiseAbs().mean();
-  }
+  result.tracking_error_position = position_error.Mean();
+  result.max_abs_position_error = position_error.Max();
+  if (acceleration_error.samples() > 0) result.tracking_error_acceleration = acceleration_error.Mean();
   if (offset_) {
-    result.mean_abs_offset = log.Signal("w").topRows(ticks).cwiseAbs().mean();
+    result.mean_abs_offset = offset.Mean();
     result.rejected_samples += offset_->RejectedSamples(simulator.context());
   }
   if (gp_) {
     const Context& context = simulator.context();
-    result.mean_abs_gp_feedforward = log.Signal("psi").topRows(ticks).cwiseAbs().mean();
+    result.mean_abs_gp_feedforward = psi.Mean();
     result.rejected_samples += gp_->RejectedSamples(context);
     result.jitter_recoveries = gp_->JitterRecoveries(context);
     result.accepted_hyperparameter_updates = gp_->AcceptedUpdates(context);
     result.rejected_hyperparameter_updates = gp_->RejectedUpdates(context);
   }
   result.integrator_steps = simulator.integrator_statistics().steps;
-  if (config_.log_csv) result.csv_log = log.ToCsv();
 
-  result.tick_median_us = tick.median;
-  result.tick_p99_us = tick.p99;
-  result.tick_max_us = tick.max;
+  result.tick_median_us = outcome.tick_us.median;
+  result.tick_p99_us = outcome.tick_us.p99;
+  result.tick_max_us = outcome.tick_us.max;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

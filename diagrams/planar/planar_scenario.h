@@ -3,6 +3,7 @@
 /// The paper's planar 2-D study (Section IV-A) as a diagram, and one run of it.
 
 #include <cstdint>
+#include <iosfwd>
 #include <memory>
 #include <string>
 
@@ -30,8 +31,10 @@ class PlanarScenario {
   /// Sets the consistent start: plant at (q_ref(0), qdot_ref(0)), difference history as if it had moved
   /// with qdd_ref(0), seed of the noise.
   void SetInitialConditions(Context& context) const;
-  /// Simulates config.duration_sec and measures.
-  PlanarRunResult Run() const;
+  /// Simulates config.duration_sec and measures (metrics accumulated tick by tick: the memory does not grow
+  /// with the duration). Writes the per-tick CSV log (time, q_ref, q, qdot, qdd_desired, qdd_actual, tau[, w]
+  /// [, psi]; rows 0..ticks) to `csv_log` as the run goes if it is not null.
+  PlanarRunResult Run(std::ostream* csv_log = nullptr) const;
 
   const PlanarPointMassPlant& plant() const { return *plant_; }
   const OffsetAdapter* offset_adapter() const { return offset_; }
