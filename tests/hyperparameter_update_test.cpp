@@ -472,9 +472,26 @@ TEST(HyperparameterUpdateTest, NoHeapAllocationDuringUpdates) {
   const Eigen::VectorXd query = w.inputs.col(0);
   double prediction = 0.0;
   int accepted = 0;
+  // Singular windows: comparisons at the same jitter, the candidate's and theta_s's (from the checkpoint).
+  const Window noisy = DuplicatedWindow(8, 1.0, 0.1, rng), noise_free = DuplicatedWindow(8, 1000.0, 0.0, rng);
+  HyperparameterUpdateSettings far = settings, near = settings;
+  far.smoothing = 1.0;
+  far.gradient_steps = 20;
+  far.step_size = 1e9;
+  near.smoothing = 0.5;
+  near.gradient_steps = 1;
+  near.step_size = 1e9;
+  SquaredExponentialGp singular_gp(16);
+  GpHyperparameters singular_start{1e-4, 1e3, 1.0}, singular_jittered{1e-4, 300.0, 1.0};
+  int matched = 0;
   std::int64_t allocations = -1;
   {
     testing::ScopedAllocationCounter counter;
+    matched += UpdateSmoothedHyperparameters(noisy.squared_distances, noisy.targets, far, &singular_start, &singular_gp)
+                   .jitter_matched;
+    matched += UpdateSmoothedHyperparameters(noise_free.squared_distances, noise_free.targets, near, &singular_jittered,
+                                             &singular_gp)
+                   .jitter_matched;
     for (int i = 0; i < 10; ++i) {
       SquaredExponentialGp::ComputeSquaredDistances(w.inputs, d);
       accepted += UpdateSmoothedHyperparameters(d, w.targets, settings, &smoothed, &gp).accepted;
@@ -487,6 +504,7 @@ TEST(HyperparameterUpdateTest, NoHeapAllocationDuringUpdates) {
   }
   EXPECT_EQ(allocations, 0);
   EXPECT_GT(accepted, 0);
+  EXPECT_EQ(matched, 2);
   EXPECT_TRUE(std::isfinite(prediction));
 }
 
