@@ -44,6 +44,7 @@ MeasurementGate::MeasurementGate(int num_joints, const Params& params, double pe
   q_ = DeclareInputPort("q", num_joints);
   DeclareOutputPort("q", num_joints, &MeasurementGate::CalcPosition);
   DeclareOutputPort("fault", 1, &MeasurementGate::CalcFault);
+  DeclareOutputPort("sample_trusted", 1, &MeasurementGate::CalcSampleTrusted);
   newest_ = DeclareDiscreteState("q_newest_accepted", Eigen::VectorXd::Zero(num_joints));
   older_ = DeclareDiscreteState("q_older_accepted", Eigen::VectorXd::Zero(num_joints));
   spacing_ = DeclareDiscreteState("accepted_spacing_ticks", Eigen::VectorXd::Ones(1));
@@ -51,6 +52,7 @@ MeasurementGate::MeasurementGate(int num_joints, const Params& params, double pe
   consecutive_ = DeclareDiscreteState("consecutive_replacements", Eigen::VectorXd::Zero(1));
   rejected_samples_ = DeclareDiscreteState("rejected_samples", Eigen::VectorXd::Zero(1));
   relocks_ = DeclareDiscreteState("relocks", Eigen::VectorXd::Zero(1));
+  vouched_streak_ = DeclareDiscreteState("vouched_streak", Eigen::VectorXd::Zero(1));
   DeclarePeriodicUpdate(period_sec, &MeasurementGate::Update);
 }
 
@@ -69,6 +71,7 @@ void MeasurementGate::SetInitialMotion(Context& context, const Eigen::VectorXd& 
   context.SetDiscreteState(*this, spacing_, Eigen::VectorXd::Ones(1));
   context.SetDiscreteState(*this, history_, Eigen::VectorXd::Constant(1, 2.0));
   context.SetDiscreteState(*this, consecutive_, Eigen::VectorXd::Zero(1));
+  context.SetDiscreteState(*this, vouched_streak_, Eigen::VectorXd::Constant(1, 2.0));
 }
 
 double MeasurementGate::Threshold(double j, double d) const {
@@ -139,10 +142,21 @@ void MeasurementGate::CalcFault(const BlockContext& context, VectorView out) con
   out[0] = verdict == Verdict::kExtrapolate || verdict == Verdict::kHold ? 1.0 : 0.0;
 }
 
+bool MeasurementGate::Vouched(const BlockContext& context, Verdict verdict) const {
+  return verdict == Verdict::kAccept && context.discrete_state(history_)[0] >= 2.0;
+}
+
+void MeasurementGate::CalcSampleTrusted(const BlockContext& context, VectorView out) const {
+  const bool stencil_vouched = Vouched(context, Judge(context)) && context.discrete_state(vouched_streak_)[0] >= 2.0;
+  out[0] = stencil_vouched ? 1.0 : 0.0;
+}
+
 void MeasurementGate::Update(const BlockContext& context, DiscreteValues& next) const {
   const Verdict verdict = Judge(context);
   const double history = context.discrete_state(history_)[0];
   const double consecutive = context.discrete_state(consecutive_)[0];
+  next.get(vouched_streak_)[0] =
+      Vouched(context, verdict) ? std::min(context.discrete_state(vouched_streak_)[0] + 1.0, 2.0) : 0.0;
   switch (verdict) {
     case Verdict::kAccept:
       next.get(older_) = context.discrete_state(newest_);

@@ -12,7 +12,9 @@ namespace idlearn {
 
 /// Passes measured positions (input "q", n joints, every `period_sec` = dt) to output "q" unchanged when
 /// they are plausible, and otherwise replaces the whole sample by a prediction; output "fault" is 1 on a
-/// tick whose sample was replaced, else 0. Both outputs feed through from "q".
+/// tick whose sample was replaced, else 0; output "sample_trusted" is 1 when the acceleration a
+/// finite-difference estimator computes from the output this tick is a measurement (see below), else 0.
+/// All three outputs feed through from "q".
 ///
 /// The rule at tick k. The gate keeps its last two accepted samples, A (accepted j ticks ago) and B
 /// (accepted d ticks before A). The prediction is the line through them (constant velocity):
@@ -40,6 +42,16 @@ namespace idlearn {
 /// Start-up: the test needs two accepted samples. SetInitialMotion() provides them (tick 0 is then
 /// tested); otherwise the first two finite samples are accepted untested, and a non-finite sample is
 /// replaced by the last accepted one (by zero before any).
+///
+/// Trust: a tick's sample is *vouched for* if it passed the test above (accepted with two accepted
+/// samples to test it against). Replaced samples, a relock's sample and the untested samples of start-up
+/// and after a relock are not; the history set by SetInitialMotion() counts as two vouched samples. The
+/// finite-difference stencil of tick k is q[k], q[k-1], q[k-2], so
+///   sample_trusted[k] = 1  iff the samples of ticks k, k-1 and k-2 were all vouched for.
+/// One replaced tick makes 3 ticks untrusted, a burst of b replaced ticks b + 2; a dropout that ends in a
+/// relock at tick r every tick from its first replaced one to r + 3 (the relock's sample and the untested
+/// one after it are in the stencils up to r + 3).
+/// Learners that read the output (OffsetAdapter, GaussianProcessErrorModel) skip those ticks.
 class MeasurementGate final : public Block {
  public:
   /// Limits of the gate (units of the measured positions: m for the planar study, rad for the KUKA arm).
@@ -83,6 +95,9 @@ class MeasurementGate final : public Block {
   double Predict(const BlockContext& context, int i, double j) const;
   void CalcPosition(const BlockContext& context, VectorView out) const;
   void CalcFault(const BlockContext& context, VectorView out) const;
+  void CalcSampleTrusted(const BlockContext& context, VectorView out) const;
+  /// Whether this tick's sample, judged `verdict`, passed the test (accepted with two samples to test on).
+  bool Vouched(const BlockContext& context, Verdict verdict) const;
   void Update(const BlockContext& context, DiscreteValues& next) const;
 
   int num_joints_;
@@ -96,6 +111,7 @@ class MeasurementGate final : public Block {
   DiscreteStateIndex consecutive_;  // replacements since A (j - 1)
   DiscreteStateIndex rejected_samples_;
   DiscreteStateIndex relocks_;
+  DiscreteStateIndex vouched_streak_;  // vouched samples in a row up to the previous tick, capped at 2
 };
 
 }  // namespace idlearn

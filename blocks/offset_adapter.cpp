@@ -31,17 +31,22 @@ struct WeightedStepWorkspace final : BlockWorkspace {
 }  // namespace
 
 OffsetAdapter::OffsetAdapter(std::shared_ptr<const InverseDynamicsModel> step_model, double learning_rate,
-                             double smoothing, double period_sec)
+                             double smoothing, double period_sec, bool reads_sample_trusted)
     : num_joints_(step_model ? step_model->num_joints() : 0),
       learning_rate_(learning_rate),
       smoothing_(smoothing),
-      step_model_(std::move(step_model)) {
+      step_model_(std::move(step_model)),
+      reads_sample_trusted_(reads_sample_trusted) {
   if (!step_model_) throw std::invalid_argument("OffsetAdapter: the step model must not be null");
   DeclarePortsAndState(period_sec);
 }
 
-OffsetAdapter::OffsetAdapter(int num_joints, double learning_rate, double smoothing, double period_sec)
-    : num_joints_(num_joints), learning_rate_(learning_rate), smoothing_(smoothing) {
+OffsetAdapter::OffsetAdapter(int num_joints, double learning_rate, double smoothing, double period_sec,
+                             bool reads_sample_trusted)
+    : num_joints_(num_joints),
+      learning_rate_(learning_rate),
+      smoothing_(smoothing),
+      reads_sample_trusted_(reads_sample_trusted) {
   DeclarePortsAndState(period_sec);
 }
 
@@ -57,12 +62,16 @@ void OffsetAdapter::DeclarePortsAndState(double period_sec) {
   }
   qdd_desired_ = DeclareInputPort("qdd_desired", num_joints);
   qdd_actual_ = DeclareInputPort("qdd_actual", num_joints);
-  DeclareOutputPort("w", num_joints, &OffsetAdapter::CalcOffset, DependsOn::Inputs({qdd_actual_}));
+  if (reads_sample_trusted_) sample_trusted_ = DeclareInputPort("sample_trusted", 1);
+  DeclareOutputPort(
+      "w", num_joints, &OffsetAdapter::CalcOffset,
+      reads_sample_trusted_ ? DependsOn::Inputs({qdd_actual_, sample_trusted_}) : DependsOn::Inputs({qdd_actual_}));
   raw_offset_ = DeclareDiscreteState("raw_offset", Eigen::VectorXd::Zero(num_joints));
   offset_ = DeclareDiscreteState("offset", Eigen::VectorXd::Zero(num_joints));
   previous_qdd_desired_ = DeclareDiscreteState("previous_qdd_desired", Eigen::VectorXd::Zero(num_joints));
   has_previous_ = DeclareDiscreteState("has_previous_tick", Eigen::VectorXd::Zero(1));
   rejected_samples_ = DeclareDiscreteState("rejected_samples", Eigen::VectorXd::Zero(1));
+  untrusted_samples_ = DeclareDiscreteState("untrusted_samples", Eigen::VectorXd::Zero(1));
   if (step_model_) {
     q_ = DeclareInputPort("q", num_joints);
     previous_q_ = DeclareDiscreteState("previous_q", Eigen::VectorXd::Zero(num_joints));
@@ -77,13 +86,15 @@ std::unique_ptr<BlockWorkspace> OffsetAdapter::MakeWorkspace() const {
   return workspace;
 }
 
-bool OffsetAdapter::Advance(const BlockContext& context, double* raw, double* applied) const {
+OffsetAdapter::Outcome OffsetAdapter::Advance(const BlockContext& context, double* raw, double* applied) const {
   const auto raw_before = context.discrete_state(raw_offset_);
   const auto applied_before = context.discrete_state(offset_);
   const auto qdd_actual = context.input(qdd_actual_);
   const auto qdd_desired = context.discrete_state(previous_qdd_desired_);
-  const bool learn = context.discrete_state(has_previous_)[0] != 0.0;  // a previous tick to learn from
-  bool finite = qdd_actual.allFinite() && qdd_desired.allFinite();
+  const bool has_previous = context.discrete_state(has_previous_)[0] != 0.0;  // a previous tick to learn from
+  const bool untrusted = has_previous && reads_sample_trusted_ && !(context.input(sample_trusted_)[0] > 0.5);
+  const bool learn = has_previous && !untrusted;
+  bool finite = !learn || (qdd_actual.allFinite() && qdd_desired.allFinite());
   const double* step = nullptr;  // the weighted step M_hat e, if any
   if (step_model_ && learn && finite) {
     auto& ws = context.workspace<WeightedStepWorkspace>();
@@ -110,7 +121,8 @@ bool OffsetAdapter::Advance(const BlockContext& context, double* raw, double* ap
     if (raw != nullptr) raw[i] = r;
     applied[i] = w;
   }
-  return !learn || finite;
+  if (untrusted) return Outcome::kUntrusted;
+  return finite ? Outcome::kLearned : Outcome::kRejected;
 }
 
 void OffsetAdapter::CalcOffset(const BlockContext& context, VectorView out) const {
@@ -118,7 +130,9 @@ void OffsetAdapter::CalcOffset(const BlockContext& context, VectorView out) cons
 }
 
 void OffsetAdapter::Update(const BlockContext& context, DiscreteValues& next) const {
-  if (!Advance(context, next.get(raw_offset_).data(), next.get(offset_).data())) next.get(rejected_samples_)[0] += 1.0;
+  const Outcome outcome = Advance(context, next.get(raw_offset_).data(), next.get(offset_).data());
+  if (outcome == Outcome::kRejected) next.get(rejected_samples_)[0] += 1.0;
+  if (outcome == Outcome::kUntrusted) next.get(untrusted_samples_)[0] += 1.0;
   next.get(has_previous_)[0] = 1.0;
   next.get(previous_qdd_desired_) = context.input(qdd_desired_);
   if (step_model_) next.get(previous_q_) = context.input(q_);
@@ -126,6 +140,10 @@ void OffsetAdapter::Update(const BlockContext& context, DiscreteValues& next) co
 
 std::int64_t OffsetAdapter::RejectedSamples(const Context& context) const {
   return static_cast<std::int64_t>(context.discrete_state(*this, rejected_samples_)[0]);
+}
+
+std::int64_t OffsetAdapter::UntrustedSamples(const Context& context) const {
+  return static_cast<std::int64_t>(context.discrete_state(*this, untrusted_samples_)[0]);
 }
 
 Eigen::VectorXd OffsetAdapter::Offset(const Context& context) const { return context.discrete_state(*this, offset_); }

@@ -18,6 +18,15 @@ namespace idlearn {
 /// Output "w" [N or N m] feeds through from "qdd_actual" only. A tick whose accelerations are not finite
 /// leaves r and w unchanged and is counted in RejectedSamples().
 ///
+/// Trusted samples only (option `reads_sample_trusted`, off by default): adds the input "sample_trusted"
+/// (1 value, e.g. MeasurementGate's output of that name), read with "qdd_actual" of the same tick, which
+/// "w" then also feeds through from. A tick whose "sample_trusted" is not > 0.5 (0, or NaN) is not learned
+/// from: r and w keep their values (the accelerations are not read, so a non-finite one is not counted as
+/// rejected) and the tick is counted in UntrustedSamples(); the desired acceleration of that tick is still
+/// stored for the next. w is then the same as if the tick's acceleration error had never been presented.
+/// Caution: where w is the loop's only feedback (no policy gains), w = eta / dt (v_d - v) + const with
+/// beta = 1, and a skipped tick leaves a lasting velocity error; see docs/measurement_gate.md.
+///
 /// Inertia-weighted step (an option beyond the paper): with a step model, the raw step is
 ///   r[k] = r[k-1] + eta * M_hat(q[k-1]) (qdd_d[k-1] - qdd_a[k-1]),
 /// M_hat the model's mass matrix at the previous tick's measured position (input "q"), computed as
@@ -28,18 +37,22 @@ namespace idlearn {
 class OffsetAdapter final : public Block {
  public:
   /// The paper's step. `learning_rate` eta >= 0 [torque per unit acceleration], `smoothing` beta in
-  /// (0, 1]. Throws std::invalid_argument naming the parameter and its range.
-  OffsetAdapter(int num_joints, double learning_rate, double smoothing, double period_sec);
+  /// (0, 1]; `reads_sample_trusted` adds the input "sample_trusted" (see the class comment). Throws
+  /// std::invalid_argument naming the parameter and its range.
+  OffsetAdapter(int num_joints, double learning_rate, double smoothing, double period_sec,
+                bool reads_sample_trusted = false);
   /// The inertia-weighted step with `step_model`'s M_hat (not null; its joint count is the block's), eta
   /// >= 0 dimensionless; adds the input "q". Throws std::invalid_argument as above or for a null model.
   OffsetAdapter(std::shared_ptr<const InverseDynamicsModel> step_model, double learning_rate, double smoothing,
-                double period_sec);
+                double period_sec, bool reads_sample_trusted = false);
 
   /// Scratch of the inertia-weighted step (none for the paper's step).
   std::unique_ptr<BlockWorkspace> MakeWorkspace() const override;
 
   /// Number of ticks whose measurement was rejected as non-finite.
   std::int64_t RejectedSamples(const Context& context) const;
+  /// Number of ticks not learned from because "sample_trusted" was not > 0.5 (0 without that input).
+  std::int64_t UntrustedSamples(const Context& context) const;
   /// The applied offset w in `context`.
   Eigen::VectorXd Offset(const Context& context) const;
 
@@ -47,27 +60,35 @@ class OffsetAdapter final : public Block {
   double smoothing() const { return smoothing_; }
   /// Whether the step is weighted by a model's mass matrix.
   bool inertia_weighted() const { return static_cast<bool>(step_model_); }
+  /// Whether the block has the input "sample_trusted" and learns only on trusted ticks.
+  bool reads_sample_trusted() const { return reads_sample_trusted_; }
 
  private:
+  /// What a tick's update did with its measurement.
+  enum class Outcome { kLearned, kRejected, kUntrusted };
   void DeclarePortsAndState(double period_sec);
   void CalcOffset(const BlockContext& context, VectorView out) const;
   void Update(const BlockContext& context, DiscreteValues& next) const;
-  /// Writes this tick's raw (if not null) and applied offsets; returns false if the measurement is rejected.
-  bool Advance(const BlockContext& context, double* raw, double* applied) const;
+  /// Writes this tick's raw (if not null) and applied offsets and says what became of the measurement
+  /// (kLearned also when there is no previous tick to learn from).
+  Outcome Advance(const BlockContext& context, double* raw, double* applied) const;
 
   int num_joints_;
   double learning_rate_;
   double smoothing_;
   std::shared_ptr<const InverseDynamicsModel> step_model_;  // null: the paper's step
+  bool reads_sample_trusted_;
   InputPort qdd_desired_;
   InputPort qdd_actual_;
   InputPort q_;                    // inertia-weighted step only
+  InputPort sample_trusted_;       // reads_sample_trusted only
   DiscreteStateIndex previous_q_;  // inertia-weighted step only
   DiscreteStateIndex raw_offset_;
   DiscreteStateIndex offset_;
   DiscreteStateIndex previous_qdd_desired_;
-  DiscreteStateIndex has_previous_;      // 1 once a tick's desired acceleration is stored
-  DiscreteStateIndex rejected_samples_;  // ticks whose non-finite acceleration was not learned from
+  DiscreteStateIndex has_previous_;       // 1 once a tick's desired acceleration is stored
+  DiscreteStateIndex rejected_samples_;   // ticks whose non-finite acceleration was not learned from
+  DiscreteStateIndex untrusted_samples_;  // ticks not learned from because "sample_trusted" was <= 0.5
 };
 
 }  // namespace idlearn

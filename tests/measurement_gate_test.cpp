@@ -3,19 +3,24 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <random>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "blocks/finite_difference_estimator.h"
 #include "blocks/framework/block.h"
 #include "blocks/framework/context.h"
 #include "blocks/framework/diagram.h"
 #include "blocks/framework/diagram_builder.h"
 #include "blocks/framework/simulator.h"
+#include "blocks/offset_adapter.h"
 #include "diagrams/config_error.h"
 #include "diagrams/config_schema.h"
 #include "diagrams/measurement_gate_config_keys.h"
@@ -56,6 +61,7 @@ MeasurementGate::Params GateParams(double max_acceleration = 10.0, double noise_
 struct GateRun {
   std::vector<Eigen::VectorXd> q;  // gated output per tick
   std::vector<double> fault;       // "fault" per tick
+  std::vector<double> trusted;     // "sample_trusted" per tick
   std::int64_t rejected = 0;
   std::int64_t relocks = 0;
 };
@@ -77,11 +83,13 @@ GateRun RunGate(const std::vector<Eigen::VectorXd>& samples, const MeasurementGa
   simulator.AddMonitor([&](const Context& c) {
     run.q.push_back(c.output(gate.output("q")));
     run.fault.push_back(c.output(gate.output("fault"))[0]);
+    run.trusted.push_back(c.output(gate.output("sample_trusted"))[0]);
   });
   simulator.Initialize();
   for (std::size_t k = 0; k < samples.size(); ++k) simulator.Step();
   run.q.resize(samples.size());
   run.fault.resize(samples.size());
+  run.trusted.resize(samples.size());
   run.rejected = gate.RejectedSamples(simulator.context());
   run.relocks = gate.Relocks(simulator.context());
   return run;
@@ -322,12 +330,14 @@ TEST(MeasurementGateTest, SetInitialMotionMakesTickZeroTested) {
       std::invalid_argument, "finite");
 }
 
-TEST(MeasurementGateTest, BothOutputsFeedThroughFromQ) {
+TEST(MeasurementGateTest, AllOutputsFeedThroughFromQ) {
   const MeasurementGate gate(3, GateParams(), kDt);
-  EXPECT_EQ(gate.output_dependencies(0), std::vector<int>{0});
-  EXPECT_EQ(gate.output_dependencies(1), std::vector<int>{0});
+  ASSERT_EQ(gate.num_outputs(), 3);
+  EXPECT_EQ(gate.output_name(2), "sample_trusted");
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(gate.output_dependencies(i), std::vector<int>{0}) << gate.output_name(i);
   EXPECT_EQ(gate.output_size(0), 3);
   EXPECT_EQ(gate.output_size(1), 1);
+  EXPECT_EQ(gate.output_size(2), 1);
   EXPECT_EQ(gate.update_period_sec(), kDt);
 }
 
@@ -341,6 +351,13 @@ TEST(MeasurementGateTest, TicksWithFaultsAllocateNothing) {
   auto& source = builder.Add<ScriptedPositions>("sensor", samples);
   auto& gate = builder.Add<MeasurementGate>("gate", 2, GateParams(), kDt);
   builder.Connect(source.output("q"), gate.input("q"));
+  // A learner reading "sample_trusted", so that the trust output is evaluated every tick.
+  auto& estimator = builder.Add<FiniteDifferenceEstimator>("finite_difference", 2, kDt);
+  auto& offset = builder.Add<OffsetAdapter>("offset", 2, 0.5, 1.0, kDt, /*reads_sample_trusted=*/true);
+  builder.Connect(gate.output("q"), estimator.input("q"));
+  builder.Connect(estimator.output("qdot"), offset.input("qdd_desired"));
+  builder.Connect(estimator.output("qdd_actual"), offset.input("qdd_actual"));
+  builder.Connect(gate.output("sample_trusted"), offset.input("sample_trusted"));
   const Diagram diagram = builder.Build();
   Simulator simulator(diagram);
   simulator.Initialize();
@@ -354,6 +371,106 @@ TEST(MeasurementGateTest, TicksWithFaultsAllocateNothing) {
   EXPECT_GT(gate.RejectedSamples(simulator.context()), 60);  // the faulty ticks did run the replacement paths
   EXPECT_GE(gate.Relocks(simulator.context()), 1);
   EXPECT_TRUE(simulator.context().output(gate.output("q")).allFinite());
+  EXPECT_GT(offset.UntrustedSamples(simulator.context()), 60);
+  EXPECT_EQ(offset.RejectedSamples(simulator.context()), 0);
+}
+
+/// The ticks whose "sample_trusted" was 0.
+std::set<int> UntrustedTicks(const GateRun& run) {
+  std::set<int> ticks;
+  for (std::size_t k = 0; k < run.trusted.size(); ++k) {
+    EXPECT_TRUE(run.trusted[k] == 0.0 || run.trusted[k] == 1.0) << "tick " << k;
+    if (run.trusted[k] == 0.0) ticks.insert(static_cast<int>(k));
+  }
+  return ticks;
+}
+
+/// {first, ..., last}.
+std::set<int> Ticks(int first, int last) {
+  std::set<int> ticks;
+  for (int k = first; k <= last; ++k) ticks.insert(k);
+  return ticks;
+}
+
+std::set<int> Union(std::set<int> a, const std::set<int>& b) {
+  a.insert(b.begin(), b.end());
+  return a;
+}
+
+TEST(MeasurementGateTest, EveryTickIsTrustedOnCleanMotionFromAnInitialMotion) {
+  const auto samples = TwoJointQuadratic(50);
+  const std::vector<Eigen::VectorXd> initial = {samples[0], Eigen::Vector2d(-1.2, 0.4), Eigen::Vector2d(5.0, -1.6)};
+  EXPECT_EQ(UntrustedTicks(RunGate(samples, GateParams(), &initial)), std::set<int>{});
+  // Without it the first two samples are accepted untested: the stencils of ticks 0..3 hold one of them.
+  EXPECT_EQ(UntrustedTicks(RunGate(samples, GateParams())), Ticks(0, 3));
+}
+
+TEST(MeasurementGateTest, AReplacedSampleMakesTheThreeStencilsThatHoldItUntrusted) {
+  const auto clean = TwoJointQuadratic(40);
+  const std::vector<Eigen::VectorXd> initial = {clean[0], Eigen::Vector2d(-1.2, 0.4), Eigen::Vector2d(5.0, -1.6)};
+  auto samples = clean;
+  samples[10] = Eigen::Vector2d(kNaN, 0.0);
+  samples[25][1] += 1.0;                                                   // a spike
+  for (int k = 30; k < 33; ++k) samples[k] = Eigen::Vector2d(kInf, kInf);  // a burst of 3
+  const GateRun run = RunGate(samples, GateParams(), &initial);
+  EXPECT_EQ(run.rejected, 5);
+  EXPECT_EQ(UntrustedTicks(run), Union(Union(Ticks(10, 12), Ticks(25, 27)), Ticks(30, 34)));
+}
+
+TEST(MeasurementGateTest, ARelockAndTheUntestedSampleAfterItAreNotTrustedInAnyStencil) {
+  constexpr int kLimit = 3;
+  const auto clean = TwoJointQuadratic(40);
+  const std::vector<Eigen::VectorXd> initial = {clean[0], Eigen::Vector2d(-1.2, 0.4), Eigen::Vector2d(5.0, -1.6)};
+  auto samples = clean;
+  for (int k = 10; k < 17; ++k) samples[k] = Eigen::Vector2d(kNaN, kNaN);  // replaced 10..16
+  for (int k = 17; k < 40; ++k) samples[k] += Eigen::Vector2d(0.2, 0.0);   // relock at 17 onto a step
+  const GateRun run = RunGate(samples, GateParams(10.0, 0.0, kLimit), &initial);
+  EXPECT_EQ(run.relocks, 1);
+  // 17 relocks, 18 is accepted untested, 19 is the first tested sample: the stencil of 21 is the first
+  // of three vouched samples.
+  EXPECT_EQ(UntrustedTicks(run), Ticks(10, 20));
+}
+
+TEST(MeasurementGateTest, ATrustedTicksStencilHoldsMeasuredSamplesOnly) {
+  // Seeded faults of every kind: at every trusted tick the second difference of the gated output is the
+  // measured one (the three samples passed bit for bit), and the fault output is 0 over the stencil.
+  constexpr int kTicks = 400;
+  const auto clean = TwoJointQuadratic(kTicks);
+  const std::vector<Eigen::VectorXd> initial = {clean[0], Eigen::Vector2d(-1.2, 0.4), Eigen::Vector2d(5.0, -1.6)};
+  auto samples = clean;
+  std::mt19937 random(7);
+  std::uniform_int_distribution<int> kind(0, 19);
+  for (int k = 0; k < kTicks; ++k) {
+    switch (kind(random)) {
+      case 0:
+        samples[k][0] = kNaN;
+        break;
+      case 1:
+        samples[k][1] += 0.5;
+        break;
+      case 2:
+        for (int j = k; j < std::min(k + 8, kTicks); ++j) samples[j] = Eigen::Vector2d(kNaN, kNaN);  // past M
+        k += 8;
+        break;
+      default:
+        break;
+    }
+  }
+  const GateRun run = RunGate(samples, GateParams(10.0, 0.0, 5), &initial);
+  EXPECT_GE(run.relocks, 1);
+  int trusted = 0;
+  for (int k = 2; k < kTicks; ++k) {
+    if (run.trusted[k] == 0.0) continue;
+    ++trusted;
+    EXPECT_EQ(run.fault[k] + run.fault[k - 1] + run.fault[k - 2], 0.0) << "tick " << k;
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_EQ(run.q[k][i] - 2.0 * run.q[k - 1][i] + run.q[k - 2][i],
+                samples[k][i] - 2.0 * samples[k - 1][i] + samples[k - 2][i])
+          << "tick " << k;
+    }
+  }
+  EXPECT_GT(trusted, kTicks / 3);
+  EXPECT_LT(trusted, kTicks - static_cast<int>(run.rejected));
 }
 
 TEST(MeasurementGateTest, InvalidParametersAreNamedWithTheirRange) {

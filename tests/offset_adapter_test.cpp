@@ -4,9 +4,11 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 #include <limits>
 #include <memory>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -27,21 +29,28 @@ constexpr double kDt = 0.01;
 constexpr int kJoints = 2;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// Outputs "qdd_desired" and "qdd_actual" from per-tick tables (reading no input).
+/// Outputs "qdd_desired" and "qdd_actual" from per-tick tables, and "sample_trusted" (0 at the ticks in
+/// `untrusted`, else 1), reading no input.
 class ScriptedAccelerations final : public Block {
  public:
-  ScriptedAccelerations(std::vector<Eigen::VectorXd> desired, std::vector<Eigen::VectorXd> actual)
-      : desired_(std::move(desired)), actual_(std::move(actual)) {
+  ScriptedAccelerations(std::vector<Eigen::VectorXd> desired, std::vector<Eigen::VectorXd> actual,
+                        std::set<std::int64_t> untrusted = {})
+      : desired_(std::move(desired)), actual_(std::move(actual)), untrusted_(std::move(untrusted)) {
     DeclareOutputPort(
         "qdd_desired", kJoints, [this](const BlockContext& c, VectorView out) { out = desired_.at(c.tick()); },
         DependsOn::Nothing());
     DeclareOutputPort(
         "qdd_actual", kJoints, [this](const BlockContext& c, VectorView out) { out = actual_.at(c.tick()); },
         DependsOn::Nothing());
+    DeclareOutputPort(
+        "sample_trusted", 1,
+        [this](const BlockContext& c, VectorView out) { out[0] = untrusted_.count(c.tick()) ? 0.0 : 1.0; },
+        DependsOn::Nothing());
   }
 
  private:
   std::vector<Eigen::VectorXd> desired_, actual_;
+  std::set<std::int64_t> untrusted_;
 };
 
 struct Outcome {
@@ -334,6 +343,137 @@ TEST(OffsetAdapterTest, InertiaWeightedStepIsEvaluatedOncePerTickAndMatchesTheCl
     expected += 0.1 * inertia.cwiseProduct(desired[k - 1] - actual[k]);
   }
   EXPECT_LT((adapter.Offset(simulator.context()) - expected).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+}  // namespace
+}  // namespace idlearn
+
+namespace idlearn {
+namespace {
+
+/// One run of an adapter that reads "sample_trusted" (the paper's step, or the inertia-weighted one with
+/// `step_model`) on scripted accelerations.
+struct TrustRun {
+  std::vector<Eigen::VectorXd> w;  // output per tick
+  Eigen::VectorXd final_offset;
+  std::int64_t rejected = 0, untrusted = 0;
+};
+
+TrustRun RunTrustingAdapter(const std::vector<Eigen::VectorXd>& desired, const std::vector<Eigen::VectorXd>& actual,
+                            const std::set<std::int64_t>& untrusted, double eta, double beta,
+                            std::shared_ptr<const InverseDynamicsModel> step_model = nullptr) {
+  std::vector<Eigen::VectorXd> desired_rows = desired, actual_rows = actual;
+  desired_rows.push_back(desired.back());  // the outputs are evaluated once more after the last step
+  actual_rows.push_back(actual.back());
+  DiagramBuilder builder;
+  auto& script = builder.Add<ScriptedAccelerations>("script", desired_rows, actual_rows, untrusted);
+  OffsetAdapter* adapter = nullptr;
+  if (step_model) {
+    adapter = &builder.Add<OffsetAdapter>("offset", step_model, eta, beta, kDt, /*reads_sample_trusted=*/true);
+    auto& q = builder.Add<ConstantSource>("q", Eigen::Vector2d(0.3, -0.2));
+    builder.Connect(q.output("value"), adapter->input("q"));
+  } else {
+    adapter = &builder.Add<OffsetAdapter>("offset", kJoints, eta, beta, kDt, /*reads_sample_trusted=*/true);
+  }
+  builder.Connect(script.output("qdd_desired"), adapter->input("qdd_desired"));
+  builder.Connect(script.output("qdd_actual"), adapter->input("qdd_actual"));
+  builder.Connect(script.output("sample_trusted"), adapter->input("sample_trusted"));
+  const Diagram diagram = builder.Build();
+  Simulator simulator(diagram);
+  TrustRun run;
+  simulator.AddMonitor([&](const Context& c) { run.w.push_back(c.output(adapter->output("w"))); });
+  simulator.Initialize();
+  for (std::size_t k = 0; k < desired.size(); ++k) simulator.Step();
+  run.w.resize(desired.size());
+  run.final_offset = adapter->Offset(simulator.context());
+  run.rejected = adapter->RejectedSamples(simulator.context());
+  run.untrusted = adapter->UntrustedSamples(simulator.context());
+  return run;
+}
+
+TEST(OffsetAdapterTest, AnUntrustedTickLeavesTheOffsetAsIfItsSampleHadNeverBeenPresented) {
+  constexpr int kTicks = 30;
+  constexpr double kEta = 0.4, kBeta = 0.3;
+  std::vector<Eigen::VectorXd> desired;
+  for (int k = 0; k < kTicks; ++k) desired.push_back(Eigen::Vector2d(0.1 * k, 1.0 - 0.02 * k * k));
+  auto actual = ScriptedActual(kTicks);
+  const std::set<std::int64_t> untrusted = {7, 8, 15};
+  for (const std::int64_t k : untrusted) actual[k] = Eigen::Vector2d(1e4, -1e4);  // a relock's burst
+  const TrustRun run = RunTrustingAdapter(desired, actual, untrusted, kEta, kBeta);
+  // Reference: the recursion over the trusted ticks only (tick 0 has nothing to learn from).
+  Eigen::Vector2d raw = Eigen::Vector2d::Zero(), w = Eigen::Vector2d::Zero();
+  for (int k = 0; k < kTicks; ++k) {
+    if (k >= 1 && untrusted.count(k) == 0) {
+      raw += kEta * (desired[k - 1] - actual[k]);
+      w = (1.0 - kBeta) * w + kBeta * raw;
+    }
+    EXPECT_LT((run.w[k] - w).cwiseAbs().maxCoeff(), 1e-12) << "tick " << k;
+  }
+  for (const std::int64_t k : untrusted) {
+    EXPECT_EQ(run.w[k], run.w[k - 1]) << "tick " << k;  // w keeps its value, bit for bit
+  }
+  EXPECT_EQ(run.untrusted, 3);  // once per tick
+  EXPECT_EQ(run.rejected, 0);
+  // The same ticks presented as non-finite samples (rejected, never learned from) give the same w bit for bit.
+  auto not_presented = actual;
+  for (const std::int64_t k : untrusted) not_presented[k] = Eigen::Vector2d(kNaN, kNaN);
+  const TrustRun rejected = RunTrustingAdapter(desired, not_presented, {}, kEta, kBeta);
+  EXPECT_EQ(rejected.rejected, 3);
+  EXPECT_EQ(rejected.untrusted, 0);
+  for (int k = 0; k < kTicks; ++k) EXPECT_EQ(run.w[k], rejected.w[k]) << "tick " << k;
+  EXPECT_EQ(run.final_offset, rejected.final_offset);
+}
+
+TEST(OffsetAdapterTest, AnUntrustedTickIsNotExaminedAndAnythingButOneIsUntrusted) {
+  constexpr int kTicks = 12;
+  const std::vector<Eigen::VectorXd> desired(kTicks, Eigen::Vector2d(1.0, -1.0));
+  auto actual = ScriptedActual(kTicks);
+  actual[4] = Eigen::Vector2d(kNaN, 0.0);  // untrusted and non-finite: counted as untrusted only
+  const TrustRun run = RunTrustingAdapter(desired, actual, {0, 4}, 0.5, 1.0);
+  EXPECT_EQ(run.untrusted, 1);  // tick 0 has nothing to learn from: nothing skipped
+  EXPECT_EQ(run.rejected, 0);
+  EXPECT_TRUE(run.final_offset.allFinite());
+  EXPECT_EQ(run.w[4], run.w[3]);
+}
+
+TEST(OffsetAdapterTest, InertiaWeightedStepSkipsUntrustedTicksToo) {
+  const Eigen::Vector2d inertia(2.0, 0.5);
+  auto model = std::make_shared<DiagonalInertiaModel>(inertia);
+  constexpr int kTicks = 20;
+  const std::vector<Eigen::VectorXd> desired(kTicks, Eigen::Vector2d(1.0, -1.0));
+  auto actual = ScriptedActual(kTicks);
+  actual[6] = Eigen::Vector2d(-3e3, 3e3);
+  const TrustRun run = RunTrustingAdapter(desired, actual, {6}, 0.1, 1.0, model);
+  Eigen::Vector2d expected = Eigen::Vector2d::Zero();
+  for (int k = 1; k < kTicks; ++k) {
+    if (k != 6) expected += 0.1 * inertia.cwiseProduct(desired[k - 1] - actual[k]);
+  }
+  EXPECT_LT((run.final_offset - expected).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_EQ(run.untrusted, 1);
+}
+
+TEST(OffsetAdapterTest, TheTrustInputIsDeclaredOnlyWhenAskedForAndTheOffsetReadsIt) {
+  const OffsetAdapter plain(kJoints, 0.5, 1.0, kDt);
+  EXPECT_FALSE(plain.reads_sample_trusted());
+  EXPECT_EQ(plain.num_inputs(), 2);
+  const OffsetAdapter trusting(kJoints, 0.5, 1.0, kDt, /*reads_sample_trusted=*/true);
+  EXPECT_TRUE(trusting.reads_sample_trusted());
+  ASSERT_EQ(trusting.num_inputs(), 3);
+  EXPECT_EQ(trusting.input_name(2), "sample_trusted");
+  EXPECT_EQ(trusting.output_dependencies(0), (std::vector<int>{1, 2}));  // w: qdd_actual and sample_trusted
+  auto model = std::make_shared<DiagonalInertiaModel>(Eigen::Vector2d(1.0, 2.0));
+  const OffsetAdapter weighted(model, 0.1, 1.0, kDt, /*reads_sample_trusted=*/true);
+  ASSERT_EQ(weighted.num_inputs(), 4);
+  EXPECT_EQ(weighted.input_name(2), "sample_trusted");
+  EXPECT_EQ(weighted.input_name(3), "q");
+  // Left unconnected, the trust input is a wiring error at Build().
+  DiagramBuilder builder;
+  auto& script = builder.Add<ScriptedAccelerations>("script", std::vector<Eigen::VectorXd>(2, Eigen::Vector2d(0, 0)),
+                                                    std::vector<Eigen::VectorXd>(2, Eigen::Vector2d(0, 0)));
+  auto& adapter = builder.Add<OffsetAdapter>("offset", kJoints, 0.5, 1.0, kDt, /*reads_sample_trusted=*/true);
+  builder.Connect(script.output("qdd_desired"), adapter.input("qdd_desired"));
+  builder.Connect(script.output("qdd_actual"), adapter.input("qdd_actual"));
+  EXPECT_THROWS_MESSAGE(builder.Build(), std::invalid_argument, "offset", "sample_trusted");
 }
 
 }  // namespace
