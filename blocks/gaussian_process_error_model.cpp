@@ -117,6 +117,7 @@ GaussianProcessErrorModel::GaussianProcessErrorModel(std::shared_ptr<const Inver
   qdd_desired_ = DeclareInputPort("qdd_desired", j);
   qdd_actual_ = DeclareInputPort("qdd_actual", j);
   tau_ = DeclareInputPort("tau", j);
+  if (params_.reads_sample_trusted) sample_trusted_ = DeclareInputPort("sample_trusted", 1);
   DeclareOutputPort("psi", j, &GaussianProcessErrorModel::CalcPrediction, DependsOn::Inputs({q_, qdot_, qdd_desired_}));
   window_inputs_ = DeclareDiscreteState("window_inputs", Eigen::VectorXd::Zero(input_dim_ * n));
   window_targets_ = DeclareDiscreteState("window_targets", Eigen::VectorXd::Zero(n * j));
@@ -132,6 +133,7 @@ GaussianProcessErrorModel::GaussianProcessErrorModel(std::shared_ptr<const Inver
   previous_qdot_ = DeclareDiscreteState("previous_qdot", Eigen::VectorXd::Zero(j));
   previous_tau_ = DeclareDiscreteState("previous_tau", Eigen::VectorXd::Zero(j));
   rejected_samples_ = DeclareDiscreteState("rejected_samples", Eigen::VectorXd::Zero(1));
+  untrusted_samples_ = DeclareDiscreteState("untrusted_samples", Eigen::VectorXd::Zero(1));
   jitter_recoveries_ = DeclareDiscreteState("jitter_recoveries", Eigen::VectorXd::Zero(1));
   accepted_updates_ = DeclareDiscreteState("accepted_hyperparameter_updates", Eigen::VectorXd::Zero(1));
   rejected_updates_ = DeclareDiscreteState("rejected_hyperparameter_updates", Eigen::VectorXd::Zero(1));
@@ -186,7 +188,11 @@ void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValu
   double& next_slot = next.get(window_next_slot_)[0];
   bool ingested = false;
   int ingested_slot = -1;
-  if (context.discrete_state(has_previous_)[0] != 0.0) {
+  const bool has_previous = context.discrete_state(has_previous_)[0] != 0.0;
+  const bool untrusted = params_.reads_sample_trusted && !(context.input(sample_trusted_)[0] > 0.5);
+  if (has_previous && untrusted) {
+    next.get(untrusted_samples_)[0] += 1.0;  // no point, no slide, no step: the fit of the last update stays
+  } else if (has_previous) {
     // Algorithm 1, line 6: the point of the previous tick, now that its acceleration is known.
     const auto q = context.discrete_state(previous_q_);
     const auto qdot = context.discrete_state(previous_qdot_);
@@ -273,6 +279,9 @@ bool GaussianProcessErrorModel::TakesHyperparameterStep(std::int64_t update, int
 
 std::int64_t GaussianProcessErrorModel::RejectedSamples(const Context& context) const {
   return static_cast<std::int64_t>(context.discrete_state(*this, rejected_samples_)[0]);
+}
+std::int64_t GaussianProcessErrorModel::UntrustedSamples(const Context& context) const {
+  return static_cast<std::int64_t>(context.discrete_state(*this, untrusted_samples_)[0]);
 }
 std::int64_t GaussianProcessErrorModel::JitterRecoveries(const Context& context) const {
   return static_cast<std::int64_t>(context.discrete_state(*this, jitter_recoveries_)[0]);

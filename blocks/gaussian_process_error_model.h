@@ -30,6 +30,14 @@ namespace idlearn {
 /// hyperparameter step and refits; the output at tick k predicts with the model fitted at tick k-1,
 /// whose newest point is from tick k-2.
 ///
+/// Trusted samples only (Params::reads_sample_trusted, off by default): adds the input "sample_trusted"
+/// (1 value, e.g. MeasurementGate's output of that name), read by the update together with "qdd_actual"
+/// of the same tick. When it is not > 0.5 (0, or NaN) the update forms no point: nothing is added, the
+/// window does not slide, no hyperparameter step is taken and the fit is kept; the tick is counted in
+/// UntrustedSamples() (not in RejectedSamples, its values are not read). The prediction goes on, and the
+/// tick's q, qdot and tau are stored as usual for the next point, so the window is the same as if that
+/// point had never been presented.
+///
 /// A point with a non-finite value is rejected and counted (RejectedSamples), never ingested; a kernel
 /// matrix that needs diagonal jitter (it does not factorise, or is numerically singular) is counted
 /// (JitterRecoveries), and so is a hyperparameter step whose likelihood comparison had to evaluate one
@@ -57,6 +65,8 @@ class GaussianProcessErrorModel final : public Block {
     /// independent problems; same results as 1 thread): 1 = all on the calling thread; more start a
     /// preallocated WorkerPool per Context (its workspace).
     int worker_threads = 1;
+    /// Adds the input "sample_trusted" and learns only from ticks where it is > 0.5 (see the class comment).
+    bool reads_sample_trusted = false;
   };
   static constexpr int kMaxHyperparameterPeriodTicks = 1000000;
 
@@ -66,7 +76,10 @@ class GaussianProcessErrorModel final : public Block {
 
   std::unique_ptr<BlockWorkspace> MakeWorkspace() const override;
 
+  /// Points rejected because a value was non-finite.
   std::int64_t RejectedSamples(const Context& context) const;
+  /// Ticks whose point was not formed because "sample_trusted" was not > 0.5 (0 without that input).
+  std::int64_t UntrustedSamples(const Context& context) const;
   std::int64_t JitterRecoveries(const Context& context) const;
   /// Hyperparameter steps whose fits at theta_s and at the candidate had different jitters, so that the
   /// likelihoods were compared at the larger one (HyperparameterUpdateResult::jitter_matched).
@@ -93,6 +106,7 @@ class GaussianProcessErrorModel final : public Block {
   int num_joints_;
   int input_dim_;
   InputPort q_, qdot_, qdd_desired_, qdd_actual_, tau_;
+  InputPort sample_trusted_;                                      // Params::reads_sample_trusted only
   DiscreteStateIndex window_inputs_;                              // input_dim x N, column-major ring buffer
   DiscreteStateIndex window_targets_;                             // N x J, column j = targets of joint j
   DiscreteStateIndex window_count_;                               // points in the window, <= N
@@ -103,6 +117,7 @@ class GaussianProcessErrorModel final : public Block {
   DiscreteStateIndex has_previous_;                               // 1 once a tick has been stored below
   DiscreteStateIndex previous_q_, previous_qdot_, previous_tau_;  // the previous tick's inputs (J each)
   DiscreteStateIndex rejected_samples_;                           // non-finite points not ingested
+  DiscreteStateIndex untrusted_samples_;                          // ticks not learned from: "sample_trusted" <= 0.5
   DiscreteStateIndex jitter_recoveries_;
   DiscreteStateIndex accepted_updates_, rejected_updates_;  // hyperparameter steps by the likelihood rule
   DiscreteStateIndex jitter_matched_comparisons_;           // steps compared at a common jitter

@@ -40,6 +40,8 @@ struct Script {
   std::set<std::int64_t> nan_actual_ticks;  // qdd_actual is NaN at these ticks
   std::int64_t perturbed_tau_tick = -1;     // tau is changed at this tick only
   bool constant_inputs = false;             // q, qdot and qdd_actual as at tick 0: every point the same input
+  std::set<std::int64_t> untrusted_ticks;   // "sample_trusted" is 0 and qdd_actual a burst of 1e4 here
+  double SampleTrusted(std::int64_t k) const { return untrusted_ticks.count(k) ? 0.0 : 1.0; }
   Eigen::VectorXd Q(std::int64_t k) const {
     const double t = constant_inputs ? 0.0 : static_cast<double>(k);
     return Eigen::Vector2d(0.5 * std::sin(0.31 * t), 0.4 * std::cos(0.23 * t));
@@ -55,6 +57,7 @@ struct Script {
   Eigen::VectorXd QddActual(std::int64_t k) const {
     const double t = constant_inputs ? 0.0 : static_cast<double>(k);
     if (nan_actual_ticks.count(k)) return Eigen::Vector2d(0.1, std::numeric_limits<double>::quiet_NaN());
+    if (untrusted_ticks.count(k)) return Eigen::Vector2d(1e4, -1e4);
     return Eigen::Vector2d(0.25 * std::sin(0.19 * t + 0.3), -0.35 * std::cos(0.13 * t));
   }
   Eigen::VectorXd Tau(std::int64_t k) const {
@@ -74,6 +77,10 @@ class ScriptSource final : public Block {
     Declare("qdd_desired", &Script::QddDesired);
     Declare("qdd_actual", &Script::QddActual);
     Declare("tau", &Script::Tau);
+    DeclareOutputPort(
+        "sample_trusted", 1,
+        [this](const BlockContext& c, VectorView out) { out[0] = script_.SampleTrusted(c.tick()); },
+        DependsOn::Nothing());
   }
 
  private:
@@ -101,6 +108,7 @@ struct Record {
   std::vector<int> window_count;                      // after the updates of ticks < k
   std::vector<std::vector<GpHyperparameters>> theta;  // per joint, after the updates of ticks < k
   int final_window_count = 0;
+  std::int64_t untrusted_samples = 0;
   std::int64_t rejected_samples = 0, accepted_updates = 0, rejected_updates = 0, jitter = 0, jitter_matched = 0;
   std::vector<GpHyperparameters> final_theta;
 };
@@ -113,6 +121,7 @@ Record RunGp(const Script& script, const GaussianProcessErrorModel::Params& para
   for (const char* port : {"q", "qdot", "qdd_desired", "qdd_actual", "tau"}) {
     builder.Connect(source.output(port), gp.input(port));
   }
+  if (params.reads_sample_trusted) builder.Connect(source.output("sample_trusted"), gp.input("sample_trusted"));
   const Diagram diagram = builder.Build();
   Simulator simulator(diagram);
   Record record;
@@ -126,6 +135,7 @@ Record RunGp(const Script& script, const GaussianProcessErrorModel::Params& para
   const Context& c = simulator.context();
   record.final_window_count = gp.WindowCount(c);
   record.rejected_samples = gp.RejectedSamples(c);
+  record.untrusted_samples = gp.UntrustedSamples(c);
   record.accepted_updates = gp.AcceptedUpdates(c);
   record.rejected_updates = gp.RejectedUpdates(c);
   record.jitter = gp.JitterRecoveries(c);
@@ -144,7 +154,7 @@ struct ReferenceWindow {
   int ingested = 0;
   int fits = 0;  // ingestions that left >= 2 points (each runs one hyperparameter update per joint)
   void Update(const Script& s, std::int64_t j) {
-    if (j < 1) return;
+    if (j < 1 || s.untrusted_ticks.count(j)) return;
     Eigen::VectorXd x(3 * kJoints);
     x << s.Q(j - 1), s.Qdot(j - 1), s.QddActual(j);
     const Eigen::VectorXd y = s.Tau(j - 1) - kInertia.cwiseProduct(s.QddActual(j));
@@ -256,6 +266,78 @@ TEST(GaussianProcessErrorModelTest, NonFiniteAccelerationIsRejectedAndNotIngeste
     window.Update(script, k);
   }
   EXPECT_EQ(window.ingested, kTicks - 1 - 2);
+}
+
+TEST(GaussianProcessErrorModelTest, AnUntrustedTickAddsNoPointAndPredictionGoesOn) {
+  GaussianProcessErrorModel::Params params = SmallWindow();
+  params.reads_sample_trusted = true;
+  Script script;
+  script.untrusted_ticks = {4, 12, 13};  // one while the window fills, two while it slides
+  constexpr int kTicks = 30;
+  const Record record = RunGp(script, params, kTicks);
+  EXPECT_EQ(record.window_count[5], record.window_count[4]);  // the update at tick 4 added nothing
+  EXPECT_EQ(record.window_count[4], 3);
+  EXPECT_EQ(record.untrusted_samples, 3);  // once per tick
+  EXPECT_EQ(record.rejected_samples, 0);
+
+  // Reference: the dense posterior of the window of the trusted ticks' points (the 1e4 bursts of the
+  // untrusted ticks would move it far).
+  ReferenceWindow window{{}, {}, params.window_size};
+  const double kappa = params.prediction_smoothing;
+  Eigen::VectorXd psi = Eigen::VectorXd::Zero(kJoints);
+  for (int k = 0; k < kTicks; ++k) {
+    ASSERT_EQ(record.window_count[k], window.count()) << "tick " << k;
+    for (int j = 0; j < kJoints; ++j) {
+      psi[j] = (1.0 - kappa) * psi[j] + (window.count() >= params.min_points
+                                             ? kappa * window.PosteriorMean(Query(script, k), j, params.initial)
+                                             : 0.0);
+    }
+    EXPECT_LT((record.psi[k] - psi).cwiseAbs().maxCoeff(), 1e-9) << "tick " << k;
+    window.Update(script, k);
+  }
+  EXPECT_EQ(window.ingested, kTicks - 1 - 3);
+}
+
+TEST(GaussianProcessErrorModelTest, AnUntrustedTickIsBitIdenticalToASampleNeverIngested) {
+  // With hyperparameter steps: an untrusted tick neither slides the window nor steps theta, exactly as a
+  // non-finite sample (rejected, never ingested) at the same tick.
+  GaussianProcessErrorModel::Params params = SmallWindow();
+  params.hyperparameters.gradient_steps = 2;
+  params.reads_sample_trusted = true;
+  Script untrusted;
+  untrusted.untrusted_ticks = {6, 15, 16, 22};
+  Script rejected;
+  rejected.nan_actual_ticks = untrusted.untrusted_ticks;
+  constexpr int kTicks = 40;
+  const Record a = RunGp(untrusted, params, kTicks);
+  const Record b = RunGp(rejected, params, kTicks);
+  EXPECT_EQ(a.untrusted_samples, 4);
+  EXPECT_EQ(a.rejected_samples, 0);
+  EXPECT_EQ(b.untrusted_samples, 0);
+  EXPECT_EQ(b.rejected_samples, 4);
+  for (int k = 0; k < kTicks; ++k) {
+    EXPECT_EQ(a.psi[k], b.psi[k]) << "tick " << k;
+    EXPECT_EQ(a.window_count[k], b.window_count[k]) << "tick " << k;
+    for (int j = 0; j < kJoints; ++j) ExpectSameTheta(a.theta[k][j], b.theta[k][j]);
+  }
+  EXPECT_EQ(a.accepted_updates, b.accepted_updates);
+  EXPECT_EQ(a.rejected_updates, b.rejected_updates);
+  EXPECT_GT(a.accepted_updates + a.rejected_updates, 0);  // steps were taken on the trusted ticks
+  EXPECT_EQ(a.accepted_updates + a.rejected_updates, 2 * (kTicks - 1 - 4 - 1));  // per joint, from 2 points on
+  // Without the option there is no such input, and nothing is counted.
+  EXPECT_EQ(RunGp(Script{}, SmallWindow(), 10).untrusted_samples, 0);
+}
+
+TEST(GaussianProcessErrorModelTest, TheTrustInputIsDeclaredOnlyWhenAskedFor) {
+  auto model = std::make_shared<DiagonalInertiaModel>(kInertia);
+  const GaussianProcessErrorModel plain(model, SmallWindow(), kDt);
+  EXPECT_EQ(plain.num_inputs(), 5);
+  GaussianProcessErrorModel::Params params = SmallWindow();
+  params.reads_sample_trusted = true;
+  const GaussianProcessErrorModel trusting(model, params, kDt);
+  ASSERT_EQ(trusting.num_inputs(), 6);
+  EXPECT_EQ(trusting.input_name(5), "sample_trusted");
+  EXPECT_EQ(trusting.output_dependencies(0), (std::vector<int>{0, 1, 2}));  // psi does not read it
 }
 
 TEST(GaussianProcessErrorModelTest, HyperparameterUpdatesStayInBoundsAndAreCounted) {
@@ -466,6 +548,7 @@ void ExpectBlockMatchesReference(const GaussianProcessErrorModel::Params& params
   for (const char* port : {"q", "qdot", "qdd_desired", "qdd_actual", "tau"}) {
     builder.Connect(source.output(port), gp.input(port));
   }
+  if (params.reads_sample_trusted) builder.Connect(source.output("sample_trusted"), gp.input("sample_trusted"));
   const Diagram diagram = builder.Build();
   std::unique_ptr<Context> context = diagram.CreateContext();
   ReferenceGpErrorModel reference(ArmModel(), params);

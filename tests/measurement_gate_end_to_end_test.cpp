@@ -1,10 +1,12 @@
 // The measurement gate in the planar study's control loop (CONST controller, figure eight, 5 s): with
 // sensor faults (NaN bursts, dropouts, +-1 m spikes, an infinity) the loop without the gate fails or
-// tracks badly; with the gate it runs through and tracks within 2x of the fault-free run.
+// tracks badly; with the gate, whose "sample_trusted" tells the GP which ticks to learn from, it runs
+// through and tracks within 2x of the fault-free run.
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <exception>
@@ -48,12 +50,20 @@ struct LoopOutcome {
   double mean_error_m = 0.0;  // mean over ticks and joints of |q_ref - q| (true q)
   std::int64_t gate_rejected = 0;
   std::int64_t gate_relocks = 0;
-  std::int64_t learner_rejected = 0;      // non-finite samples the offset adapter and the GP refused
-  std::set<std::int64_t> replaced_ticks;  // ticks whose "fault" output was 1
+  std::int64_t learner_rejected = 0;       // non-finite samples the offset adapter and the GP refused
+  std::int64_t offset_untrusted = 0;       // ticks the offset adapter did not learn from ("sample_trusted" 0)
+  std::int64_t gp_untrusted = 0;           // ticks the GP formed no point for
+  std::set<std::int64_t> untrusted_ticks;  // ticks whose "sample_trusted" output was 0
+  std::set<std::int64_t> replaced_ticks;   // ticks whose "fault" output was 1
 };
 
+/// Which learners read the gate's "sample_trusted".
+enum class TrustWiring { kNone, kGp, kGpAndOffset };
+
 /// The planar CONST loop (as the planar scenario builds it, with the planar study's defaults) with
-/// sensor faults after the position noise and, if `gate` is set, a MeasurementGate after them.
+/// sensor faults after the position noise and, if `gate` is set, a MeasurementGate after them whose
+/// "sample_trusted" the learners of `wiring` read (by default the GP: see docs/measurement_gate.md for
+/// why not the offset adapter).
 /// The controller: policy gains and whether the GP error model feeds forward too (GP+CONST).
 struct Controller {
   double kp = 0.0;  // the planar study's feedforward policy
@@ -76,7 +86,9 @@ GaussianProcessErrorModel::Params PlanarGp() {
 }
 
 LoopOutcome RunLoop(const SensorFaultInjector::Params& faults, const MeasurementGate::Params* gate_params,
-                    const Controller& controller = {}) {
+                    const Controller& controller = {}, TrustWiring wiring = TrustWiring::kGp) {
+  const bool trust = gate_params != nullptr && wiring != TrustWiring::kNone;
+  const bool offset_trust = gate_params != nullptr && wiring == TrustWiring::kGpAndOffset;
   DiagramBuilder builder;
   auto& trajectory = builder.Add<SinusoidalTrajectory>("reference", SinusoidalTrajectory::PlanarFigureEight());
   auto& plant = builder.Add<PlanarPointMassPlant>("plant", PlanarPointMassPlant::Params{});
@@ -86,7 +98,7 @@ LoopOutcome RunLoop(const SensorFaultInjector::Params& faults, const Measurement
   auto& policy = builder.Add<TrackingPolicy>("policy", kJoints, controller.kp, controller.kd);
   auto model = std::make_shared<DiagonalInertiaModel>(Eigen::VectorXd::Constant(kJoints, 2.5));
   auto& feedforward = builder.Add<RbdFeedforward>("rbd_feedforward", model);
-  auto& offset = builder.Add<OffsetAdapter>("offset", kJoints, 0.5, 1.0, kDt);
+  auto& offset = builder.Add<OffsetAdapter>("offset", kJoints, 0.5, 1.0, kDt, /*reads_sample_trusted=*/offset_trust);
   auto& torque = builder.Add<Adder>("torque", controller.gp ? 3 : 2, kJoints);
   builder.Connect(plant.output("q"), noise.input("signal"));
   builder.Connect(noise.output("corrupted"), sensor.input("signal"));
@@ -112,14 +124,18 @@ LoopOutcome RunLoop(const SensorFaultInjector::Params& faults, const Measurement
   builder.Connect(offset.output("w"), torque.input("u1"));
   GaussianProcessErrorModel* gp = nullptr;
   if (controller.gp) {
-    gp = &builder.Add<GaussianProcessErrorModel>("gp", model, PlanarGp(), kDt);
+    GaussianProcessErrorModel::Params gp_params = PlanarGp();
+    gp_params.reads_sample_trusted = trust;
+    gp = &builder.Add<GaussianProcessErrorModel>("gp", model, gp_params, kDt);
     builder.Connect(measured, gp->input("q"));
     builder.Connect(estimator.output("qdot"), gp->input("qdot"));
     builder.Connect(policy.output("qdd_desired"), gp->input("qdd_desired"));
     builder.Connect(estimator.output("qdd_actual"), gp->input("qdd_actual"));
     builder.Connect(torque.output("sum"), gp->input("tau"));
     builder.Connect(gp->output("psi"), torque.input("u2"));
+    if (trust) builder.Connect(gate->output("sample_trusted"), gp->input("sample_trusted"));
   }
+  if (offset_trust) builder.Connect(gate->output("sample_trusted"), offset.input("sample_trusted"));
   builder.Connect(torque.output("sum"), plant.input("tau"));
   const Diagram diagram = builder.Build();
 
@@ -143,6 +159,7 @@ LoopOutcome RunLoop(const SensorFaultInjector::Params& faults, const Measurement
     error_sum += error.cwiseAbs().sum() / kJoints;
     ++ticks;
     if (gate != nullptr && c.output(gate->output("fault"))[0] != 0.0) outcome.replaced_ticks.insert(c.tick());
+    if (gate != nullptr && c.output(gate->output("sample_trusted"))[0] == 0.0) outcome.untrusted_ticks.insert(c.tick());
   });
   try {
     simulator.Initialize();
@@ -158,6 +175,8 @@ LoopOutcome RunLoop(const SensorFaultInjector::Params& faults, const Measurement
     outcome.gate_relocks = gate->Relocks(context);
   }
   outcome.learner_rejected = offset.RejectedSamples(context) + (gp != nullptr ? gp->RejectedSamples(context) : 0);
+  outcome.offset_untrusted = offset.UntrustedSamples(context);
+  outcome.gp_untrusted = gp != nullptr ? gp->UntrustedSamples(context) : 0;
   return outcome;
 }
 
@@ -216,6 +235,8 @@ TEST(MeasurementGateEndToEndTest, TheGateIsTransparentWithoutFaults) {
     ASSERT_TRUE(with.finished) << with.failure;
     EXPECT_EQ(with.gate_rejected, 0) << controller.Name();  // no false alarm on noisy, friction-jerked motion
     EXPECT_EQ(with.mean_error_m, without.mean_error_m) << controller.Name();  // every sample passed bit for bit
+    EXPECT_TRUE(with.untrusted_ticks.empty()) << controller.Name();           // and was learned from
+    EXPECT_EQ(with.offset_untrusted + with.gp_untrusted, 0) << controller.Name();
     EXPECT_LT(without.mean_error_m, 0.05) << controller.Name();
   }
 }
@@ -240,12 +261,27 @@ void ExpectFaultyTicksReplaced(const SensorFaultInjector::Params& faults, const 
   EXPECT_EQ(with.learner_rejected, 0);  // nothing non-finite reached the learners
 }
 
+/// The GP (if any, and the offset adapter if `offset_reads_trust`) skipped exactly the ticks the gate did
+/// not vouch for, each counted once, and those include every replaced tick and the two after it (the
+/// ticks whose stencil holds it).
+void ExpectUntrustedTicksSkipped(const LoopOutcome& with, bool gp, bool offset_reads_trust = false) {
+  const auto untrusted = static_cast<std::int64_t>(with.untrusted_ticks.size());
+  EXPECT_EQ(with.offset_untrusted, offset_reads_trust ? untrusted : 0);
+  EXPECT_EQ(with.gp_untrusted, gp ? untrusted : 0);
+  for (const std::int64_t k : with.replaced_ticks) {
+    for (std::int64_t s = k; s < std::min<std::int64_t>(k + 3, kTicks); ++s) {
+      EXPECT_EQ(with.untrusted_ticks.count(s), 1u) << "tick " << s << " holds the replaced sample of tick " << k;
+    }
+  }
+}
+
 TEST(MeasurementGateEndToEndTest, WithFaultsTheConstLoopFailsWithoutTheGateAndTracksWithIt) {
   const MeasurementGate::Params gate = PlanarGate();
   const LoopOutcome clean = RunLoop({}, nullptr);
   const LoopOutcome without = RunLoop(AllFaults(), nullptr);
   const LoopOutcome with = RunLoop(AllFaults(), &gate);
-  std::cout << "CONST, all faults: " << Describe(clean, without, with) << "\n";
+  std::cout << "CONST, all faults: " << Describe(clean, without, with) << ", " << with.untrusted_ticks.size()
+            << " untrusted\n";
   ASSERT_TRUE(clean.finished) << clean.failure;
   EXPECT_FALSE(without.finished) << "without the gate the NaN samples did no harm: " << without.mean_error_m;
   ASSERT_TRUE(with.finished) << with.failure;
@@ -253,6 +289,7 @@ TEST(MeasurementGateEndToEndTest, WithFaultsTheConstLoopFailsWithoutTheGateAndTr
   // More ticks are replaced than were faulty: the frozen sensor's once the motion moves away from it,
   // and real samples of the controller's reaction to the relock that exceed max_acceleration.
   ExpectFaultyTicksReplaced(AllFaults(), with);
+  ExpectUntrustedTicksSkipped(with, false);
   EXPECT_EQ(with.gate_relocks, 1);  // the 25-tick dropout
 }
 
@@ -262,21 +299,57 @@ TEST(MeasurementGateEndToEndTest, WithFaultsTheGpConstLoopFailsWithoutTheGateAnd
   const LoopOutcome clean = RunLoop({}, nullptr, gp_const);
   const LoopOutcome without = RunLoop(FaultsWithinTheLimit(), nullptr, gp_const);
   const LoopOutcome with = RunLoop(FaultsWithinTheLimit(), &gate, gp_const);
-  std::cout << "GP+CONST, faults within the gate's limit: " << Describe(clean, without, with) << "\n";
+  std::cout << "GP+CONST, faults within the gate's limit: " << Describe(clean, without, with) << ", "
+            << with.untrusted_ticks.size() << " untrusted\n";
   ASSERT_TRUE(clean.finished) << clean.failure;
   EXPECT_FALSE(without.finished) << "without the gate the NaN samples did no harm: " << without.mean_error_m;
   ASSERT_TRUE(with.finished) << with.failure;
   EXPECT_LT(with.mean_error_m, 2.0 * clean.mean_error_m);
   ExpectFaultyTicksReplaced(FaultsWithinTheLimit(), with);
+  ExpectUntrustedTicksSkipped(with, true);
   EXPECT_EQ(with.gate_relocks, 0);
-  // A dropout past the limit and a frozen sensor end in a jump of the gated position (the relock), which
-  // the GP learns from as if measured: the run survives, with a larger error (see docs/measurement_gate.md).
+}
+
+TEST(MeasurementGateEndToEndTest, WithADropoutPastTheLimitAndAFrozenSensorGpConstTracksBySkippingUntrustedTicks) {
+  const MeasurementGate::Params gate = PlanarGate();
+  const Controller gp_const{0.0, 0.0, true};
+  const LoopOutcome clean = RunLoop({}, nullptr, gp_const);
+  // A dropout past the limit and a frozen sensor end in a jump of the gated position (the relock or the
+  // motion the freeze hid), whose one- or two-tick acceleration burst a learner must not take as measured.
+  const LoopOutcome learning_from_all = RunLoop(AllFaults(), &gate, gp_const, TrustWiring::kNone);
   const LoopOutcome all = RunLoop(AllFaults(), &gate, gp_const);
-  std::cout << "GP+CONST, all faults: with the gate " << all.mean_error_m << " (" << all.gate_rejected << " replaced, "
-            << all.gate_relocks << " relocks)\n";
+  std::cout << "GP+CONST, all faults: clean " << clean.mean_error_m << ", with the gate, learning from every tick "
+            << learning_from_all.mean_error_m << ", learning from trusted ticks only " << all.mean_error_m << " ("
+            << all.gate_rejected << " replaced, " << all.gate_relocks << " relocks, " << all.untrusted_ticks.size()
+            << " untrusted)\n";
+  ASSERT_TRUE(clean.finished) << clean.failure;
+  ASSERT_TRUE(learning_from_all.finished) << learning_from_all.failure;
   ASSERT_TRUE(all.finished) << all.failure;
   ExpectFaultyTicksReplaced(AllFaults(), all);
-  EXPECT_LT(all.mean_error_m, 0.1);
+  ExpectUntrustedTicksSkipped(all, true);
+  EXPECT_EQ(all.gate_relocks, 1);
+  EXPECT_GT(learning_from_all.mean_error_m, 2.0 * clean.mean_error_m);  // the harm the trust output removes
+  EXPECT_LT(all.mean_error_m, 2.0 * clean.mean_error_m);
+}
+
+TEST(MeasurementGateEndToEndTest, HoldingTheOffsetOnUntrustedTicksOpensTheOnlyFeedbackOfTheFeedforwardLoop) {
+  // With the study's feedforward policy (kp = kd = 0) the offset is the loop's only feedback: with eta = 0.5
+  // and beta = 1, w = eta / dt (v_d - v) + const, as the estimated accelerations telescope. A skipped tick
+  // drops its share of that sum for good (a lasting velocity error, which the position integrates), and a
+  // skipped run holds w while the loop is open; learning from the replaced ticks keeps the sum exact.
+  const MeasurementGate::Params gate = PlanarGate();
+  for (const Controller& controller : {Controller{}, Controller{0.0, 0.0, true}}) {
+    const LoopOutcome clean = RunLoop({}, nullptr, controller);
+    const LoopOutcome gp_skips = RunLoop(AllFaults(), &gate, controller, TrustWiring::kGp);
+    const LoopOutcome both_skip = RunLoop(AllFaults(), &gate, controller, TrustWiring::kGpAndOffset);
+    std::cout << controller.Name() << ", all faults: clean " << clean.mean_error_m
+              << ", offset learning from every tick " << gp_skips.mean_error_m << ", offset skipping untrusted ticks "
+              << both_skip.mean_error_m << "\n";
+    ASSERT_TRUE(gp_skips.finished && both_skip.finished) << gp_skips.failure << both_skip.failure;
+    ExpectUntrustedTicksSkipped(both_skip, controller.gp, true);
+    EXPECT_LT(gp_skips.mean_error_m, 2.0 * clean.mean_error_m) << controller.Name();
+    EXPECT_GT(both_skip.mean_error_m, 2.0 * gp_skips.mean_error_m) << controller.Name();
+  }
 }
 
 TEST(MeasurementGateEndToEndTest, SpikesRuinTrackingWithoutTheGateAndAreRemovedByIt) {
@@ -286,7 +359,8 @@ TEST(MeasurementGateEndToEndTest, SpikesRuinTrackingWithoutTheGateAndAreRemovedB
     const LoopOutcome without = RunLoop(SpikesOnly(), nullptr, controller);
     const LoopOutcome with = RunLoop(SpikesOnly(), &gate, controller);
     std::cout << controller.Name() << ": mean |q_ref - q| [m]: clean " << clean.mean_error_m << ", spikes without gate "
-              << without.mean_error_m << ", with gate " << with.mean_error_m << "\n";
+              << without.mean_error_m << ", with gate " << with.mean_error_m << " (" << with.untrusted_ticks.size()
+              << " untrusted)\n";
     ASSERT_TRUE(clean.finished && without.finished && with.finished)
         << clean.failure << without.failure << with.failure;
     // With feedback the spikes reach the torque directly, and the GP learns from their labels; with the
@@ -297,6 +371,8 @@ TEST(MeasurementGateEndToEndTest, SpikesRuinTrackingWithoutTheGateAndAreRemovedB
     EXPECT_LT(with.mean_error_m, 2.0 * clean.mean_error_m) << controller.Name();
     EXPECT_EQ(with.gate_rejected, 8) << controller.Name();
     EXPECT_EQ(with.gate_relocks, 0) << controller.Name();
+    ExpectUntrustedTicksSkipped(with, controller.gp);
+    EXPECT_EQ(with.untrusted_ticks.size(), 3u * 8u) << controller.Name();  // each spike is in 3 stencils
   }
 }
 
