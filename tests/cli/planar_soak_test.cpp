@@ -1,5 +1,6 @@
-// The provided long-run scenario planar_soak, shortened to 120 s: run by the `idlearn` program, its
-// error per tenth of the run read back from the per-tick CSV logs.
+// The provided long-run scenario planar_soak, shortened to 120 s: run by the `idlearn` program; the error
+// per tenth of the run in each record (tracking_error_position_by_decile) is checked against the same
+// means computed here from the run's per-tick CSV log.
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -87,6 +89,22 @@ class PlanarSoakTest : public testing::IdlearnProgramTest {
       found += run.has_gp ? 10 : 1;
     }
     EXPECT_EQ(found, 11) << "expected one CONST and one GP+CONST log in " << out;
+    // The records' deciles equal the CSV's to its 10 significant digits, and every run is ok.
+    const nlohmann::json summary = nlohmann::json::parse(testing::ReadFile(out / "summary.json"));
+    EXPECT_EQ(summary.at("runs").size(), 2u);
+    for (const nlohmann::json& record : summary.at("runs")) {
+      const std::string variant = record.at("variant").get<std::string>();
+      SCOPED_TRACE(variant);
+      EXPECT_EQ(record.at("status").get<std::string>(), "ok");
+      const LoggedRun& logged = runs[variant == "GP+CONST" ? 1 : 0];
+      const nlohmann::json& deciles = record.at("tracking_error_position_by_decile");
+      EXPECT_EQ(deciles.size(), 10u);
+      for (std::size_t tenth = 0; tenth < 10 && tenth < deciles.size(); ++tenth) {
+        const double recorded = deciles[tenth].get<double>();
+        EXPECT_NEAR(recorded, logged.error_by_tenth[tenth], 1e-6 * logged.error_by_tenth[tenth])
+            << "tenth " << tenth + 1;
+      }
+    }
     return runs;
   }
 };
