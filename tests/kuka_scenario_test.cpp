@@ -99,5 +99,23 @@ TEST(KukaScenarioTest, EveryKeyOfTheSchemaIsDescribedAndInvalidRunsAreRejected) 
   EXPECT_THROWS_MESSAGE(KukaScenario{bad}, std::invalid_argument, "policy must be 1, 2, 3 or 4", "got 7");
 }
 
+TEST(KukaScenarioTest, DecilesPartitionTheRunAndARunOfFewerTicksLeavesTenthsEmpty) {
+  KukaConfig config = ShortRun(ControllerVariant::kConst);
+  config.duration_sec = 0.05;  // 50 ticks: tenths of 5
+  const KukaRunResult r = KukaScenario(config).Run();
+  ASSERT_TRUE(r.status.ok()) << r.status.reason;
+  double mean = 0.0;
+  for (const double decile : r.tracking_error_position_by_decile) {
+    ASSERT_TRUE(std::isfinite(decile));
+    mean += decile / 10.0;  // equal tenths: the mean of the deciles is the run's mean
+  }
+  EXPECT_NEAR(mean, r.tracking_error_position, 1e-12 * r.tracking_error_position);
+  config.duration_sec = 0.005;  // 5 ticks: half of the tenths hold no tick
+  const KukaRunResult short_run = KukaScenario(config).Run();
+  int empty = 0;
+  for (const double decile : short_run.tracking_error_position_by_decile) empty += std::isnan(decile) ? 1 : 0;
+  EXPECT_EQ(empty, 5);
+}
+
 }  // namespace
 }  // namespace idlearn

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -17,6 +18,7 @@
 #include "blocks/framework/block.h"
 #include "blocks/framework/context.h"
 #include "blocks/framework/diagram.h"
+#include "blocks/framework/signal_logger.h"
 #include "blocks/framework/simulator.h"
 #include "diagrams/planar/planar_config.h"
 
@@ -307,6 +309,53 @@ TEST(PlanarScenarioTest, InvalidParametersAreRejectedAtConstruction) {
   EXPECT_THROW(PlanarScenario{config}, std::invalid_argument);
 
   EXPECT_NO_THROW(PlanarScenario{Config(ControllerVariant::kGpConst, 0.0, 0.0)});
+}
+
+TEST(PlanarScenarioTest, DecilesAreTheMeanErrorOverEachTenthOfTheLoggedTicks) {
+  PlanarConfig config = Config(ControllerVariant::kGpConst, 0.3, 1e-4, 2);
+  config.duration_sec = 1.23;  // 123 ticks: tenths of 12 or 13 ticks
+  config.log_csv = true;
+  std::string text;
+  const PlanarRunResult result = RunLogged(config, text);
+  ASSERT_TRUE(result.status.ok()) << result.status.reason;
+  ASSERT_EQ(result.ticks, 123);
+
+  // The full log at full precision: the same diagram, start and seed, recorded in memory.
+  const PlanarScenario scenario(config);
+  SimulatorOptions options;
+  options.integrator = config.integrator;
+  Simulator simulator(scenario.diagram(), options);
+  scenario.SetInitialConditions(simulator.context());
+  SignalLogger log(200);
+  log.AddSignal(scenario.diagram().GetBlock("reference").output("q_ref"), "q_ref");
+  log.AddSignal(scenario.plant().output("q"), "q");
+  simulator.AddMonitor([&log](const Context& context) { log.Record(context); });
+  simulator.Initialize();
+  for (int k = 0; k < 123; ++k) simulator.Step();
+  const auto q_ref = log.Signal("q_ref");
+  const auto q = log.Signal("q");
+  const Csv csv = ParseCsv(text);
+  std::array<double, 10> sums{}, csv_sums{};
+  std::array<int, 10> counts{};
+  for (int k = 0; k < 123; ++k) {
+    const int tenth = 10 * k / 123;
+    for (int j = 0; j < 2; ++j) {
+      const std::string i = "[" + std::to_string(j) + "]";
+      sums[tenth] += std::abs(q_ref(k, j) - q(k, j));
+      csv_sums[tenth] += std::abs(csv["q_ref" + i][k] - csv["q" + i][k]);
+      ++counts[tenth];
+    }
+  }
+  double weighted = 0.0;
+  for (int t = 0; t < 10; ++t) {
+    ASSERT_GE(counts[t], 24) << t;
+    const double expected = sums[t] / counts[t];
+    EXPECT_NEAR(result.tracking_error_position_by_decile[t], expected, 1e-12 * expected) << "tenth " << t;
+    EXPECT_NEAR(result.tracking_error_position_by_decile[t], csv_sums[t] / counts[t], 1e-8 * expected) << t;
+    weighted += result.tracking_error_position_by_decile[t] * counts[t];
+  }
+  // The tenths partition the ticks: their weighted mean is the run's mean.
+  EXPECT_NEAR(weighted / 246.0, result.tracking_error_position, 1e-12 * result.tracking_error_position);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include "diagrams/cli/merge_command.h"
 #include "diagrams/cli/scenario_document.h"
 #include "diagrams/cli/scenario_kind.h"
+#include "diagrams/cli/unfinished_runs.h"
 #include "diagrams/config_error.h"
 
 namespace {
@@ -28,6 +29,11 @@ using namespace idlearn;
 
 constexpr int kExitRuntimeError = 1;
 constexpr int kExitUsageError = 2;
+static_assert(kExitRunsDidNotFinish != kExitUsageError && kExitRunsDidNotFinish != kExitRuntimeError);
+constexpr const char* kExitCodes =
+    "Exit codes: 0 every run finished (status ok); 1 a runtime error outside the runs; 2 bad input (nothing run, "
+    "nothing written); 3 every output written, but at least one run diverged or failed (listed in table.md and on "
+    "stderr; status in summary.json). See docs/runs.md.\n";
 constexpr const char* kDefaultScenario = "planar_table1";
 
 /// Reads CONFIG (a provided scenario name or a YAML file path) and the overrides; `source` names it.
@@ -88,7 +94,8 @@ int main(int argc, char** argv) {
                   "Run only shard K of N of the sweep (K in [1, N], N at most the number of runs): the runs i with "
                   "i mod N = K - 1, keeping their sweep indices; default output directory "
                   "out/<scenario name>/shard-K-of-N. Combine the N folders with `idlearn merge`");
-  run->footer("Configuration keys (nested YAML maps, or dotted for --set):\n" + DescribeAllKeys());
+  run->footer(std::string(kExitCodes) + "Configuration keys (nested YAML maps, or dotted for --set):\n" +
+              DescribeAllKeys());
 
   std::string fit_config = "kuka_fit";
   std::vector<std::string> fit_overrides;
@@ -104,6 +111,7 @@ int main(int argc, char** argv) {
 
   MergeRequest merge_request;
   CLI::App* merge = AddMergeCommand(app, merge_request);
+  app.footer(kExitCodes);
   CLI::App* list = app.add_subcommand("list", "Name the provided scenarios");
   std::string dot_config = kDefaultScenario;
   std::vector<std::string> dot_overrides;

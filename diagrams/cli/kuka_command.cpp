@@ -42,13 +42,15 @@ int RunKukaDocument(const ScenarioDocument& document, const std::string& source,
         return result;
       });
   std::vector<std::pair<std::string, std::string>> outputs;
-  const std::string table = KukaTableMarkdown(file, results.runs);
+  const std::string table =
+      KukaTableMarkdown(file, results.runs) + UnfinishedRunsMarkdown(KukaConfigSchema(), file.sweep, results);
   outputs.emplace_back("summary.json", KukaSummaryJson(file, results));
   outputs.emplace_back("table.md", table);
   WriteOutputs(out_dir, outputs);
   std::cout << table << "\n"
             << TimingReport(results) << fmt::format("\nOutputs: {}/summary.json, {}/table.md\n", out_dir, out_dir);
-  return 0;
+  std::cerr << UnfinishedRunsLine(KukaConfigSchema(), file.sweep, results);
+  return SweepExitCode(results);
 }
 
 std::string KukaDocumentDot(const ScenarioDocument& document, const std::string& source) {
@@ -60,7 +62,9 @@ MergedReport MergeKukaShards(const MergedSweep& sweep) {
   const KukaScenarioFile file = RebuildScenarioFile(KukaConfigSchema(), sweep);
   const SweepResults<KukaRunResult> results =
       RebuildSweepResults<KukaRunResult>(ExpandSweep(KukaConfigSchema(), file), sweep, &KukaRunFromRecord);
-  return {KukaSummaryJson(file, results), KukaTableMarkdown(file, results.runs)};
+  return {KukaSummaryJson(file, results),
+          KukaTableMarkdown(file, results.runs) + UnfinishedRunsMarkdown(KukaConfigSchema(), file.sweep, results),
+          UnfinishedRuns(results)};
 }
 
 std::string DescribeKukaKeys() { return KukaConfigSchema().Describe(KukaConfig()); }

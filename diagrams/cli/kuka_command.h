@@ -15,7 +15,8 @@ namespace idlearn {
 KukaScenarioFile LoadKukaScenarioFile(const ScenarioDocument& document, const std::string& source);
 /// Runs the sweep (or the shard options.shard of it), writes DIR/summary.json and DIR/table.md (and CSV
 /// logs runNNNN_*.csv, NNNN the run's index in the full sweep, if log_csv), prints Tables II and III and the
-/// timing report to stdout; returns 0.
+/// timing report to stdout; returns 0 if every run finished, else kExitRunsDidNotFinish (naming those runs on
+/// stderr).
 int RunKukaDocument(const ScenarioDocument& document, const std::string& source, const RunOptions& options);
 /// Graphviz text of the KUKA diagram of the first run.
 std::string KukaDocumentDot(const ScenarioDocument& document, const std::string& source);

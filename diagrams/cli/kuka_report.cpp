@@ -12,6 +12,7 @@
 #include "diagrams/cli/report_cells.h"
 #include "diagrams/cli/run_record_reader.h"
 #include "diagrams/cli/sweep_summary.h"
+#include "diagrams/cli/unfinished_runs.h"
 #include "diagrams/kuka/kuka_config_schema.h"
 
 namespace idlearn {
@@ -37,11 +38,11 @@ const PaperRow* PaperRowFor(double rate) {
 /// One of Tables II/III: rows learning rate x variant, columns policies; ours, then the paper's.
 std::string Table(const std::string& title, const std::vector<KukaRunResult>& results, bool offsets) {
   std::set<double, std::greater<double>> rates;
-  std::map<std::tuple<double, int, int>, RunningMean> cells;  // (rate, variant, policy)
+  std::map<std::tuple<double, int, int>, FinishedMean> cells;  // (rate, variant, policy)
   for (const KukaRunResult& r : results) {
     rates.insert(r.config.learning_rate);
     cells[{r.config.learning_rate, static_cast<int>(r.config.variant), r.config.policy}].Add(
-        offsets ? r.mean_abs_offset : r.tracking_error_acceleration);
+        offsets ? r.mean_abs_offset : r.tracking_error_acceleration, r.status.ok());
   }
   std::string out =
       "## " + title + "\n\n| learning rate: variant | I | II | III | IV | mean | paper I | II | III | IV |\n";
@@ -54,7 +55,7 @@ std::string Table(const std::string& title, const std::vector<KukaRunResult>& re
         const auto it = cells.find({rate, static_cast<int>(variant), policy});
         const double v = it == cells.end() ? std::nan("") : it->second.value();
         if (std::isfinite(v)) mean.Add(v);
-        row += " " + NumberCell(v, 3) + " |";
+        row += " " + (it == cells.end() ? NumberCell(v, 3) : MeanCell(it->second, 3)) + " |";
       }
       row += " " + NumberCell(mean.value(), 3) + " |";
       const PaperRow* paper = PaperRowFor(rate);
@@ -108,10 +109,12 @@ std::string KukaSummaryJson(const KukaScenarioFile& file, const SweepResults<Kuk
     run["variant"] = VariantName(r.config.variant);
     run["learning_rate"] = r.config.learning_rate;
     run["seed"] = r.config.seed;
+    AddRunStatus(run, r);
     run["tracking_error_acceleration"] = r.tracking_error_acceleration;
     run["tracking_error_acceleration_per_joint"] = PerJoint(r.tracking_error_acceleration_per_joint);
     run["tracking_error_acceleration_measured"] = r.tracking_error_acceleration_measured;
     run["tracking_error_position"] = r.tracking_error_position;
+    run["tracking_error_position_by_decile"] = ArrayOf(r.tracking_error_position_by_decile);
     run["mean_abs_offset"] = r.mean_abs_offset;
     run["mean_abs_offset_per_joint"] = PerJoint(r.mean_abs_offset_per_joint);
     run["mean_abs_gp_feedforward"] = r.mean_abs_gp_feedforward;
@@ -123,6 +126,7 @@ std::string KukaSummaryJson(const KukaScenarioFile& file, const SweepResults<Kuk
     run["rejected_samples"] = r.rejected_samples;
     run["accepted_hyperparameter_updates"] = r.accepted_hyperparameter_updates;
     run["rejected_hyperparameter_updates"] = r.rejected_hyperparameter_updates;
+    AddGpFlags(run, r);
     run["real_time_factor"] = r.real_time_factor;
     AddRunTiming(run, r);
     runs.push_back(run);
@@ -136,10 +140,12 @@ KukaRunResult KukaRunFromRecord(const nlohmann::ordered_json& record, const Kuka
   const RunRecordReader run(record, where);
   KukaRunResult r;
   r.config = config;
+  run.ReadStatus(r);
   r.tracking_error_acceleration = run.Real("tracking_error_acceleration");
   r.tracking_error_acceleration_per_joint = run.Vector("tracking_error_acceleration_per_joint");
   r.tracking_error_acceleration_measured = run.Real("tracking_error_acceleration_measured");
   r.tracking_error_position = run.Real("tracking_error_position");
+  r.tracking_error_position_by_decile = run.Array<10>("tracking_error_position_by_decile");
   r.mean_abs_offset = run.Real("mean_abs_offset");
   r.mean_abs_offset_per_joint = run.Vector("mean_abs_offset_per_joint");
   r.mean_abs_gp_feedforward = run.Real("mean_abs_gp_feedforward");
@@ -151,13 +157,14 @@ KukaRunResult KukaRunFromRecord(const nlohmann::ordered_json& record, const Kuka
   r.rejected_samples = run.Integer("rejected_samples");
   r.accepted_hyperparameter_updates = run.Integer("accepted_hyperparameter_updates");
   r.rejected_hyperparameter_updates = run.Integer("rejected_hyperparameter_updates");
+  run.ReadGpFlags(r);
   r.real_time_factor = run.Real("real_time_factor");
   run.ReadTiming(r);
   return r;
 }
 
 std::string KukaTableMarkdown(const KukaScenarioFile& file, const std::vector<KukaRunResult>& results) {
-  std::string out = fmt::format("# {}\n\n", file.name);
+  std::string out = fmt::format("# {}\n\n", file.name) + FinishedRunsNote(results);
   out += Table("Table II: acceleration tracking error [rad/s^2], mean over time, joints and seeds", results, false);
   out += "\n";
   out += Table("Table III: mean abs offset w [N m], mean over time, joints and seeds", results, true);
@@ -168,7 +175,9 @@ std::string KukaTableMarkdown(const KukaScenarioFile& file, const std::vector<Ku
   for (const KukaRunResult& r : results) {
     out +=
         fmt::format("| {} | {} | {:g} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2f} |\n", r.config.policy,
-                    VariantName(r.config.variant), r.config.learning_rate, r.config.seed,
+                    VariantName(r.config.variant), r.config.learning_rate,
+                    r.status.ok() ? std::to_string(r.config.seed)
+                                  : fmt::format("{} ({} at tick {})", r.config.seed, r.status.name(), r.status.tick),
                     NumberCell(r.tracking_error_acceleration, 3), NumberCell(r.tracking_error_acceleration_measured, 3),
                     NumberCell(r.mean_abs_offset, 3), NumberCell(r.mean_abs_gp_feedforward, 3), r.policy_switches,
                     r.timeouts, r.joint_limit_violations, r.real_time_factor);

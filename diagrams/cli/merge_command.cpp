@@ -14,6 +14,7 @@
 #include "diagrams/cli/atomic_file.h"
 #include "diagrams/cli/output_folder.h"
 #include "diagrams/cli/scenario_kind.h"
+#include "diagrams/cli/unfinished_runs.h"
 #include "diagrams/config_error.h"
 
 namespace idlearn {
@@ -73,7 +74,8 @@ CLI::App* AddMergeCommand(CLI::App& app, MergeRequest& request) {
       "(wall_seconds, tick_*_us, real_time_factor: each run's are the ones its shard measured; the top-level "
       "wall_seconds is the sum of the shards'; the KUKA table's real-time factor column). The shards' per-run CSV logs "
       "are copied into DIR. Exit code 2, "
-      "nothing written, for folders of different sweeps, a missing or repeated shard, or overlapping runs.");
+      "nothing written, for folders of different sweeps, a missing or repeated shard, or overlapping runs; exit code 3 "
+      "if a run's record has a status other than ok (the records keep their status).");
   return merge;
 }
 
@@ -196,6 +198,11 @@ int RunMergeCommand(const MergeRequest& request, std::ostream& out) {
   out << report.table_md
       << fmt::format("\nMerged {} shards ({} runs): {}/summary.json, {}/table.md\n", shards.size(),
                      sweep.records.size(), out_dir, out_dir);
+  if (report.unfinished_runs > 0) {
+    out << fmt::format("{} of {} runs did not finish (see table.md); exit code {}\n", report.unfinished_runs,
+                       sweep.records.size(), kExitRunsDidNotFinish);
+    return kExitRunsDidNotFinish;
+  }
   return 0;
 }
 

@@ -35,8 +35,9 @@ MergedSweep CollectShards(const std::vector<ShardSummary>& shards);
 /// Reads the shards, rebuilds the sweep's results with its kind's report code, checks that every run's
 /// record and the sweep's description came through unchanged, writes OUT/summary.json and OUT/table.md
 /// (and copies the shards' per-run CSV logs runNNNN_*.csv into OUT), prints the table and the output
-/// paths to `out`; returns 0. Throws ConfigError (exit code 2, nothing written) for an invalid set of
-/// shards (see CollectShards()) or an OUT that is one of the shard folders.
+/// paths to `out`; returns 0, or kExitRunsDidNotFinish if a run's record has a status other than ok. Throws ConfigError
+/// (exit code 2, nothing written) for an invalid set of shards (see CollectShards()) or an OUT that is one of the shard
+/// folders.
 int RunMergeCommand(const MergeRequest& request, std::ostream& out);
 
 }  // namespace idlearn

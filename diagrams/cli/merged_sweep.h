@@ -33,6 +33,7 @@ struct MergedSweep {
 struct MergedReport {
   std::string summary_json;
   std::string table_md;
+  std::size_t unfinished_runs = 0;  ///< runs whose status is not ok
 };
 
 /// The scenario file `sweep` describes, read with `schema` (validated as a scenario file is). Throws

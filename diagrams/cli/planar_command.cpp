@@ -42,13 +42,15 @@ int RunPlanarDocument(const ScenarioDocument& document, const std::string& sourc
         return result;
       });
   std::vector<std::pair<std::string, std::string>> outputs;
-  const std::string table = TableMarkdown(file, results.runs);
+  const std::string table =
+      TableMarkdown(file, results.runs) + UnfinishedRunsMarkdown(PlanarConfigSchema(), file.sweep, results);
   outputs.emplace_back("summary.json", SummaryJson(file, results));
   outputs.emplace_back("table.md", table);
   WriteOutputs(out_dir, outputs);
   std::cout << table << "\n"
             << TimingReport(results) << fmt::format("\nOutputs: {}/summary.json, {}/table.md\n", out_dir, out_dir);
-  return 0;
+  std::cerr << UnfinishedRunsLine(PlanarConfigSchema(), file.sweep, results);
+  return SweepExitCode(results);
 }
 
 std::string PlanarDocumentDot(const ScenarioDocument& document, const std::string& source) {
@@ -60,7 +62,9 @@ MergedReport MergePlanarShards(const MergedSweep& sweep) {
   const PlanarScenarioFile file = RebuildScenarioFile(PlanarConfigSchema(), sweep);
   const SweepResults<PlanarRunResult> results =
       RebuildSweepResults<PlanarRunResult>(ExpandSweep(PlanarConfigSchema(), file), sweep, &PlanarRunFromRecord);
-  return {SummaryJson(file, results), TableMarkdown(file, results.runs)};
+  return {SummaryJson(file, results),
+          TableMarkdown(file, results.runs) + UnfinishedRunsMarkdown(PlanarConfigSchema(), file.sweep, results),
+          UnfinishedRuns(results)};
 }
 
 std::string DescribePlanarKeys() { return PlanarConfigSchema().Describe(PlanarConfig()); }

@@ -15,7 +15,7 @@ namespace idlearn {
 PlanarScenarioFile LoadPlanarScenarioFile(const ScenarioDocument& document, const std::string& source);
 /// Runs the sweep (or the shard options.shard of it), writes DIR/summary.json, DIR/table.md (and CSV logs
 /// runNNNN_*.csv, NNNN the run's index in the full sweep, if log_csv), prints Table I and the timing report
-/// to stdout; returns 0.
+/// to stdout; returns 0 if every run finished, else kExitRunsDidNotFinish (naming those runs on stderr).
 int RunPlanarDocument(const ScenarioDocument& document, const std::string& source, const RunOptions& options);
 /// Graphviz text of the planar diagram of the first run.
 std::string PlanarDocumentDot(const ScenarioDocument& document, const std::string& source);

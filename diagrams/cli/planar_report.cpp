@@ -12,6 +12,7 @@
 #include "diagrams/cli/report_cells.h"
 #include "diagrams/cli/run_record_reader.h"
 #include "diagrams/cli/sweep_summary.h"
+#include "diagrams/cli/unfinished_runs.h"
 #include "diagrams/planar/planar_config_schema.h"
 
 namespace idlearn {
@@ -40,7 +41,9 @@ std::string SummaryJson(const PlanarScenarioFile& file, const SweepResults<Plana
     run["learning_rate"] = r.config.learning_rate;
     run["noise_std"] = r.config.noise_std;
     run["seed"] = r.config.seed;
+    AddRunStatus(run, r);
     run["tracking_error_position"] = r.tracking_error_position;
+    run["tracking_error_position_by_decile"] = ArrayOf(r.tracking_error_position_by_decile);
     run["tracking_error_acceleration"] = r.tracking_error_acceleration;
     run["max_abs_position_error"] = r.max_abs_position_error;
     run["mean_abs_offset"] = r.mean_abs_offset;
@@ -49,6 +52,7 @@ std::string SummaryJson(const PlanarScenarioFile& file, const SweepResults<Plana
     run["jitter_recoveries"] = r.jitter_recoveries;
     run["accepted_hyperparameter_updates"] = r.accepted_hyperparameter_updates;
     run["rejected_hyperparameter_updates"] = r.rejected_hyperparameter_updates;
+    AddGpFlags(run, r);
     run["integrator_steps"] = r.integrator_steps;
     AddRunTiming(run, r);
     runs.push_back(run);
@@ -62,7 +66,9 @@ PlanarRunResult PlanarRunFromRecord(const nlohmann::ordered_json& record, const 
   const RunRecordReader run(record, where);
   PlanarRunResult r;
   r.config = config;
+  run.ReadStatus(r);
   r.tracking_error_position = run.Real("tracking_error_position");
+  r.tracking_error_position_by_decile = run.Array<10>("tracking_error_position_by_decile");
   r.tracking_error_acceleration = run.Real("tracking_error_acceleration");
   r.max_abs_position_error = run.Real("max_abs_position_error");
   r.mean_abs_offset = run.Real("mean_abs_offset");
@@ -71,25 +77,27 @@ PlanarRunResult PlanarRunFromRecord(const nlohmann::ordered_json& record, const 
   r.jitter_recoveries = run.Integer("jitter_recoveries");
   r.accepted_hyperparameter_updates = run.Integer("accepted_hyperparameter_updates");
   r.rejected_hyperparameter_updates = run.Integer("rejected_hyperparameter_updates");
+  run.ReadGpFlags(r);
   r.integrator_steps = run.Integer("integrator_steps");
   run.ReadTiming(r);
   return r;
 }
 
 std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<PlanarRunResult>& results) {
-  std::string out = fmt::format("# {}\n\n", file.name);
+  std::string out = fmt::format("# {}\n\n", file.name) + FinishedRunsNote(results);
   std::set<double> noises, rates;
-  std::map<std::pair<double, int>, RunningMean> error, offset;  // (noise, variant) -> mean over rates and seeds
-  std::map<std::pair<double, int>, RunningMean> error_by_rate, offset_by_rate;  // (rate, variant), noise <= 1e-3
+  std::map<std::pair<double, int>, FinishedMean> error, offset;  // (noise, variant) -> mean over rates and seeds
+  std::map<std::pair<double, int>, FinishedMean> error_by_rate, offset_by_rate;  // (rate, variant), noise <= 1e-3
   for (const PlanarRunResult& r : results) {
     const int v = static_cast<int>(r.config.variant);
+    const bool ok = r.status.ok();
     noises.insert(r.config.noise_std);
     rates.insert(r.config.learning_rate);
-    error[{r.config.noise_std, v}].Add(r.tracking_error_position);
-    offset[{r.config.noise_std, v}].Add(r.mean_abs_offset);
+    error[{r.config.noise_std, v}].Add(r.tracking_error_position, ok);
+    offset[{r.config.noise_std, v}].Add(r.mean_abs_offset, ok);
     if (r.config.noise_std <= 1e-3 * (1 + 1e-9)) {
-      error_by_rate[{r.config.learning_rate, v}].Add(r.tracking_error_position);
-      offset_by_rate[{r.config.learning_rate, v}].Add(r.mean_abs_offset);
+      error_by_rate[{r.config.learning_rate, v}].Add(r.tracking_error_position, ok);
+      offset_by_rate[{r.config.learning_rate, v}].Add(r.mean_abs_offset, ok);
     }
   }
   const int kConst = static_cast<int>(ControllerVariant::kConst);
@@ -100,8 +108,10 @@ std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<Plan
   out += "|---|---|---|---|---|---|---|\n";
   for (auto it = noises.rbegin(); it != noises.rend(); ++it) {
     const double noise = *it;
-    const double c = error[{noise, kConst}].value();
-    const double g = error[{noise, kGp}].value();
+    const FinishedMean& c_cell = error[{noise, kConst}];
+    const FinishedMean& g_cell = error[{noise, kGp}];
+    const double c = c_cell.value();
+    const double g = g_cell.value();
     std::string paper_c = "-", paper_g = "-", paper_ratio = "-";
     for (const auto& [level, values] : kPaperTableOne) {
       if (std::abs(level - noise) <= 1e-9 * level) {
@@ -110,7 +120,7 @@ std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<Plan
         paper_ratio = NumberCell(values.second / values.first, 2);
       }
     }
-    out += fmt::format("| {:g} | {} | {} | {} | {} | {} | {} |\n", noise, NumberCell(c, 4), NumberCell(g, 4),
+    out += fmt::format("| {:g} | {} | {} | {} | {} | {} | {} |\n", noise, MeanCell(c_cell, 4), MeanCell(g_cell, 4),
                        NumberCell(g / c, 3), paper_c, paper_g, paper_ratio);
   }
 
@@ -122,17 +132,17 @@ std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<Plan
   for (double rate : rates) {
     const double wc = offset_by_rate[{rate, kConst}].value();
     const double wg = offset_by_rate[{rate, kGp}].value();
-    out +=
-        fmt::format("| {:g} | {} | {} | {} | {} | {} |\n", rate, NumberCell(error_by_rate[{rate, kConst}].value(), 4),
-                    NumberCell(error_by_rate[{rate, kGp}].value(), 4), NumberCell(wc, 4), NumberCell(wg, 4),
-                    std::isfinite(wc) && std::isfinite(wg) ? fmt::format("{:.1f}%", 100.0 * (1.0 - wg / wc)) : "-");
+    out += fmt::format("| {:g} | {} | {} | {} | {} | {} |\n", rate, MeanCell(error_by_rate[{rate, kConst}], 4),
+                       MeanCell(error_by_rate[{rate, kGp}], 4), MeanCell(offset_by_rate[{rate, kConst}], 4),
+                       MeanCell(offset_by_rate[{rate, kGp}], 4),
+                       std::isfinite(wc) && std::isfinite(wg) ? fmt::format("{:.1f}%", 100.0 * (1.0 - wg / wc)) : "-");
   }
 
   // Mean |w| per learning rate at each noise level (the Fig. 2 claim, level by level).
-  std::map<std::pair<double, double>, std::array<RunningMean, 3>> offset_by_rate_noise;
+  std::map<std::pair<double, double>, std::array<FinishedMean, 3>> offset_by_rate_noise;
   for (const PlanarRunResult& r : results) {
     offset_by_rate_noise[{r.config.learning_rate, r.config.noise_std}][static_cast<int>(r.config.variant)].Add(
-        r.mean_abs_offset);
+        r.mean_abs_offset, r.status.ok());
   }
   out += "\n## Mean abs w [N] per learning rate and noise level: CONST / GP+CONST (drop)\n\n| learning rate |";
   for (auto it = noises.rbegin(); it != noises.rend(); ++it) out += fmt::format(" noise {:g} |", *it);
@@ -146,7 +156,7 @@ std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<Plan
       const double wc = cell[kConst].value();
       const double wg = cell[kGp].value();
       out +=
-          fmt::format(" {} / {} ({}) |", NumberCell(wc, 3), NumberCell(wg, 3),
+          fmt::format(" {} / {} ({}) |", MeanCell(cell[kConst], 3), MeanCell(cell[kGp], 3),
                       std::isfinite(wc) && std::isfinite(wg) ? fmt::format("{:.1f}%", 100.0 * (1.0 - wg / wc)) : "-");
     }
     out += "\n";
@@ -154,8 +164,8 @@ std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<Plan
 
   out += "\n## Mean abs w [N] per noise level\n\n| noise level | CONST | GP+CONST |\n|---|---|---|\n";
   for (auto it = noises.rbegin(); it != noises.rend(); ++it) {
-    out += fmt::format("| {:g} | {} | {} |\n", *it, NumberCell(offset[{*it, kConst}].value(), 4),
-                       NumberCell(offset[{*it, kGp}].value(), 4));
+    out +=
+        fmt::format("| {:g} | {} | {} |\n", *it, MeanCell(offset[{*it, kConst}], 4), MeanCell(offset[{*it, kGp}], 4));
   }
   return out;
 }

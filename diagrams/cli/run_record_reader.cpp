@@ -44,6 +44,26 @@ std::int64_t RunRecordReader::Integer(const std::string& field) const {
   return value.get<std::int64_t>();
 }
 
+bool RunRecordReader::Boolean(const std::string& field) const {
+  const nlohmann::ordered_json& value = Field(field);
+  if (!value.is_boolean()) throw ConfigError(where_ + ": field '" + field + "': expected true or false");
+  return value.get<bool>();
+}
+
+std::string RunRecordReader::Text(const std::string& field) const {
+  const nlohmann::ordered_json& value = Field(field);
+  if (!value.is_string()) throw ConfigError(where_ + ": field '" + field + "': expected a string");
+  return value.get<std::string>();
+}
+
+void RunRecordReader::ThrowWrongSize(const std::string& field, std::size_t size) const {
+  throw ConfigError(where_ + ": field '" + field + "': expected an array of " + std::to_string(size) + " numbers");
+}
+
+void RunRecordReader::ThrowBadStatus(const std::string& name) const {
+  throw ConfigError(where_ + ": field 'status': '" + name + "' is not one of ok, diverged, failed");
+}
+
 Eigen::VectorXd RunRecordReader::Vector(const std::string& field) const {
   const nlohmann::ordered_json& value = Field(field);
   if (!value.is_array()) throw ConfigError(where_ + ": field '" + field + "': expected an array of numbers");

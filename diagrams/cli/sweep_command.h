@@ -24,21 +24,11 @@
 #include "diagrams/cli/scenario_kind.h"
 #include "diagrams/cli/sweep_results.h"
 #include "diagrams/cli/sweep_runner.h"
+#include "diagrams/cli/unfinished_runs.h"
+#include "diagrams/run_status.h"
 #include "solvers/percentiles.h"
 
 namespace idlearn {
-
-/// "learning_rate=100, seed=2": the swept keys' values of `config` (empty for a single run).
-template <class Config>
-std::string SweptValues(const ConfigSchema<Config>& schema, const ScenarioFile<Config>& file, const Config& config) {
-  std::string text;
-  for (const auto& [key, value] : schema.Flatten(config)) {
-    for (const SweepAxis& axis : file.sweep) {
-      if (axis.key == key) text += (text.empty() ? "" : ", ") + key + "=" + value;
-    }
-  }
-  return text;
-}
 
 /// The output folder of a run of scenario `name`: `options.out_dir` if given, else out/<name>, or
 /// out/<name>/shard-K-of-N for a shard (with the name made a safe folder name: DefaultOutputFolder).
@@ -51,8 +41,9 @@ inline std::string OutputFolder(const std::string& name, const RunOptions& optio
 /// Runs every configuration of `file`'s sweep (or, with `options.shard`, the shard's runs of it) with `run`
 /// ((Config, index of the run in the full sweep) -> Result) on the threads `options` and the file ask for,
 /// reporting progress on stderr (unless quiet). Throws ConfigError naming `--shard` before running anything
-/// if the shard's N exceeds the number of runs. A run that throws stops the sweep; its error is rethrown as
-/// std::runtime_error naming the run's swept values.
+/// if the shard's N exceeds the number of runs. A run that throws does not stop the sweep: its result holds
+/// its configuration and status "failed" with the message (tick 0; the scenarios' Run() records failures inside
+/// a run themselves, with their tick), and every other run still runs.
 template <class Result, class Config, class Run>
 SweepResults<Result> RunScenarioSweep(const ConfigSchema<Config>& schema, const ScenarioFile<Config>& file,
                                       const RunOptions& options, Run run) {
@@ -84,8 +75,11 @@ SweepResults<Result> RunScenarioSweep(const ConfigSchema<Config>& schema, const 
         try {
           results.runs[i] = run(configs[i], results.run_indices[i]);
         } catch (const std::exception& e) {
-          const std::string values = SweptValues(schema, file, configs[i]);
-          throw std::runtime_error(values.empty() ? std::string(e.what()) : "run " + values + ": " + e.what());
+          Result failed;
+          failed.config = configs[i];
+          failed.status.kind = RunStatus::Kind::kFailed;
+          failed.status.reason = e.what();
+          results.runs[i] = std::move(failed);
         }
       },
       [&](int done, int total) {

@@ -8,6 +8,7 @@
 
 #include "blocks/gaussian_process_error_model.h"
 #include "diagrams/controller_variant.h"
+#include "diagrams/divergence_bounds.h"
 #include "diagrams/kuka/kuka_disturbances.h"
 #include "diagrams/offset_step.h"
 #include "solvers/ode_integrator.h"
@@ -59,6 +60,7 @@ struct KukaConfig {
 
   GaussianProcessErrorModel::Params gp;  ///< window, kappa, epsilon, steps, bounds
   IntegratorSettings integrator;         ///< SUNDIALS method for the arm
+  DivergenceBounds divergence;           ///< a run beyond these stops as diverged
 };
 
 }  // namespace idlearn

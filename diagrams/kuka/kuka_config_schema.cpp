@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "diagrams/divergence_config_keys.h"
 #include "diagrams/gaussian_process_config_keys.h"
 #include "diagrams/integrator_config_keys.h"
 #include "diagrams/kuka/kuka_disturbance_keys.h"
@@ -74,6 +75,7 @@ ConfigSchema<KukaConfig> MakeKukaConfigSchema() {
             [](C& c) -> std::string& { return c.model_urdf; });
   AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
   AddIntegratorKeys<C>(s, [](C& c) -> IntegratorSettings& { return c.integrator; });
+  AddDivergenceKeys<C>(s, [](C& c) -> DivergenceBounds& { return c.divergence; });
   s.Boolean("log_csv", "write a CSV log per run into the output directory", [](C& c) -> bool& { return c.log_csv; });
   s.CrossCheck(CheckKukaCombination);
   return s;

@@ -15,9 +15,11 @@
 #include "blocks/noise_injector.h"
 #include "blocks/rbd_feedforward.h"
 #include "diagrams/kuka/kuka_policies.h"
+#include "diagrams/run_status.h"
 #include "plants/chain_inverse_dynamics_model.h"
 #include "plants/kuka_lwr4_model.h"
 #include "plants/provided_robots.h"
+#include "solvers/means_by_tenth.h"
 #include "solvers/running_abs_statistics.h"
 
 namespace idlearn {
@@ -152,12 +154,19 @@ KukaRunResult KukaScenario::Run(std::ostream* csv_log) const {
   simulation.Log(torque_, "tau");
   if (offset_) simulation.Log(w, "w");
   if (gp_) simulation.Log(psi, "psi");
+  const DivergenceBounds& bounds = config_.divergence;
+  simulation.Watch(q, "q", bounds.max_abs_position);
+  simulation.Watch(plant_->output("qdot"), "qdot", bounds.max_abs_velocity);
+  simulation.Watch(torque_, "tau", bounds.max_abs_torque);
+  if (offset_) simulation.Watch(w, "w", bounds.max_abs_torque);
+  if (gp_) simulation.Watch(psi, "psi", bounds.max_abs_torque);
 
   // The metrics, accumulated tick by tick: over the control ticks 0..K-1, the accelerations of tick k from the
   // evaluation of tick k+1 (1..K).
   const int n = kKukaJoints;
   RunningAbsStatistics acceleration_error(n), measured_acceleration_error(n), position_error(n), torque(n), offset(n),
       feedforward(n);
+  MeansByTenth position_error_by_tenth(ticks);
   Eigen::VectorXd previous_desired = Eigen::VectorXd::Zero(n);
   simulation.AddMonitor([&](const Context& context) {
     const std::int64_t k = context.tick();
@@ -168,21 +177,26 @@ KukaRunResult KukaScenario::Run(std::ostream* csv_log) const {
     }
     if (k >= ticks) return;
     previous_desired = context.output(desired_acceleration_);
-    position_error.AddDifference(context.output(q), context.output(goal_));
+    const ConstVectorView position = context.output(q), goal = context.output(goal_);
+    position_error.AddDifference(position, goal);
+    double error = 0.0;
+    for (int j = 0; j < n; ++j) error += std::abs(position[j] - goal[j]);
+    position_error_by_tenth.Add(k, error, n);
     torque.Add(context.output(torque_));
     if (offset_) offset.Add(context.output(w));
     if (gp_) feedforward.Add(context.output(psi));
   });
   const SimulationOutcome outcome = simulation.Run();
-  if (outcome.failure) throw std::runtime_error(*outcome.failure);
 
   KukaRunResult result;
   result.config = config_;
+  result.status = RunStatusOf(outcome);
   result.ticks = ticks;
   result.tracking_error_acceleration = acceleration_error.Mean();
   result.tracking_error_acceleration_per_joint = acceleration_error.MeanPerComponent();
   result.tracking_error_acceleration_measured = measured_acceleration_error.Mean();
   result.tracking_error_position = position_error.Mean();
+  result.tracking_error_position_by_decile = position_error_by_tenth.Means();
   result.max_abs_torque = torque.Max();
   const Context& context = simulation.simulator().context();
   if (offset_) {
@@ -196,6 +210,8 @@ KukaRunResult KukaScenario::Run(std::ostream* csv_log) const {
     result.rejected_samples += gp_->RejectedSamples(context);
     result.accepted_hyperparameter_updates = gp_->AcceptedUpdates(context);
     result.rejected_hyperparameter_updates = gp_->RejectedUpdates(context);
+    result.gp_no_accepted_updates = result.accepted_hyperparameter_updates == 0;
+    result.gp_inert = !(result.mean_abs_gp_feedforward >= kInertGpFeedforward);
   }
   result.policy_switches = sequencer_->Switches(context);
   result.timeouts = sequencer_->Timeouts(context);

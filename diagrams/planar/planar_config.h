@@ -6,6 +6,7 @@
 
 #include "blocks/gaussian_process_error_model.h"
 #include "diagrams/controller_variant.h"
+#include "diagrams/divergence_bounds.h"
 #include "plants/planar_point_mass_plant.h"
 #include "solvers/ode_integrator.h"
 
@@ -34,6 +35,7 @@ struct PlanarConfig {
   PlanarPointMassPlant::Params plant;    ///< true M = 5 I plus unmodelled friction (eq. 12)
   GaussianProcessErrorModel::Params gp;  ///< window, kappa, epsilon, steps, bounds
   IntegratorSettings integrator;         ///< SUNDIALS method for the plant
+  DivergenceBounds divergence;           ///< a run beyond these stops as diverged
   bool log_csv = false;                  ///< stream the per-tick log to DIR/runNNNN_*.csv as the run goes
 };
 

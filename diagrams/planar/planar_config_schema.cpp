@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "diagrams/divergence_config_keys.h"
 #include "diagrams/gaussian_process_config_keys.h"
 #include "diagrams/integrator_config_keys.h"
 #include "diagrams/run_length_limits.h"
@@ -68,6 +69,7 @@ ConfigSchema<PlanarConfig> MakePlanarConfigSchema() {
             [](C& c) -> double& { return c.plant.friction.smoothing_velocity; });
   AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
   AddIntegratorKeys<C>(s, [](C& c) -> IntegratorSettings& { return c.integrator; });
+  AddDivergenceKeys<C>(s, [](C& c) -> DivergenceBounds& { return c.divergence; });
   s.Boolean("log_csv", "write a CSV log per run into the output directory", [](C& c) -> bool& {
      return c.log_csv;
    }).CrossCheck(CheckPlanarCombination);

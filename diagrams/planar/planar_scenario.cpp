@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <ostream>
-#include <stdexcept>
 #include <vector>
 
 #include "blocks/adder.h"
@@ -13,6 +12,8 @@
 #include "blocks/models/diagonal_inertia_model.h"
 #include "blocks/rbd_feedforward.h"
 #include "blocks/tracking_policy.h"
+#include "diagrams/run_status.h"
+#include "solvers/means_by_tenth.h"
 #include "solvers/running_abs_statistics.h"
 
 namespace idlearn {
@@ -105,12 +106,23 @@ PlanarRunResult PlanarScenario::Run(std::ostream* csv_log) const {
   const OutputPort q = plant_->output("q");
   const OutputPort w = offset_ ? offset_->output("w") : OutputPort{};
   const OutputPort gp_psi = gp_ ? gp_->output("psi") : OutputPort{};
+  const DivergenceBounds& bounds = config_.divergence;
+  simulation.Watch(q, "q", bounds.max_abs_position);
+  simulation.Watch(plant_->output("qdot"), "qdot", bounds.max_abs_velocity);
+  simulation.Watch(torque_, "tau", bounds.max_abs_torque);
+  if (offset_) simulation.Watch(w, "w", bounds.max_abs_torque);
+  if (gp_) simulation.Watch(gp_psi, "psi", bounds.max_abs_torque);
   RunningAbsStatistics position_error(kJoints), acceleration_error(kJoints), offset(kJoints), psi(kJoints);
+  MeansByTenth position_error_by_tenth(ticks);
   Eigen::VectorXd previous_desired = Eigen::VectorXd::Zero(kJoints);
   simulation.AddMonitor([&](const Context& context) {
     const std::int64_t k = context.tick();
     if (k >= ticks) return;
-    position_error.AddDifference(context.output(q_ref), context.output(q));
+    const ConstVectorView reference = context.output(q_ref), position = context.output(q);
+    position_error.AddDifference(reference, position);
+    double error = 0.0;
+    for (int j = 0; j < kJoints; ++j) error += std::abs(reference[j] - position[j]);
+    position_error_by_tenth.Add(k, error, kJoints);
     // qdd_actual at tick k is the acceleration of tick k-1: pair it with the desired value of tick k-1.
     if (k > 0) acceleration_error.AddDifference(previous_desired, context.output(actual_acceleration_));
     previous_desired = context.output(desired_acceleration_);
@@ -118,13 +130,14 @@ PlanarRunResult PlanarScenario::Run(std::ostream* csv_log) const {
     if (gp_) psi.Add(context.output(gp_psi));
   });
   const SimulationOutcome outcome = simulation.Run();
-  if (outcome.failure) throw std::runtime_error(*outcome.failure);
   const Simulator& simulator = simulation.simulator();
 
   PlanarRunResult result;
   result.config = config_;
+  result.status = RunStatusOf(outcome);
   result.ticks = ticks;
   result.tracking_error_position = position_error.Mean();
+  result.tracking_error_position_by_decile = position_error_by_tenth.Means();
   result.max_abs_position_error = position_error.Max();
   if (acceleration_error.samples() > 0) result.tracking_error_acceleration = acceleration_error.Mean();
   if (offset_) {
@@ -138,6 +151,8 @@ PlanarRunResult PlanarScenario::Run(std::ostream* csv_log) const {
     result.jitter_recoveries = gp_->JitterRecoveries(context);
     result.accepted_hyperparameter_updates = gp_->AcceptedUpdates(context);
     result.rejected_hyperparameter_updates = gp_->RejectedUpdates(context);
+    result.gp_no_accepted_updates = result.accepted_hyperparameter_updates == 0;
+    result.gp_inert = !(result.mean_abs_gp_feedforward >= kInertGpFeedforward);
   }
   result.integrator_steps = simulator.integrator_statistics().steps;
 

@@ -233,13 +233,17 @@ TEST_F(CliTest, KukaTrajectoryWritesTheRunsPerTickLogAndPerJointMetrics) {
   EXPECT_EQ(nlohmann::json::parse(ReadFile(out / "summary.json")).at("config").at("model.urdf"), "kuka_lwr4_fitted");
 }
 
-TEST_F(CliTest, ARunFailingInsideASweepIsNamedByItsSweptValues) {
-  // eta = 100 makes the offset diverge within milliseconds and the integrator give up.
-  const Invocation r =
-      Invoke({"run", "kuka_single", "--set", "duration_sec=0.05", "--set", "variant=CONST", "--set",
-              "sweep.learning_rate=[0.01,100]", "--threads", "1", "--quiet", "--out", (scratch_ / "failing").string()});
-  EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.err.find("run learning_rate=100: "), std::string::npos) << r.err;
+TEST_F(CliTest, ARunThatDoesNotFinishInsideASweepIsNamedByItsSweptValuesAndTheOtherIsKept) {
+  // eta = 100 makes the offset diverge within milliseconds.
+  const fs::path out = scratch_ / "failing";
+  const Invocation r = Invoke({"run", "kuka_single", "--set", "duration_sec=0.05", "--set", "variant=CONST", "--set",
+                               "sweep.learning_rate=[0.01,100]", "--threads", "1", "--quiet", "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("run 1 (learning_rate=100) "), std::string::npos) << r.err;
+  const nlohmann::json runs = nlohmann::json::parse(ReadFile(out / "summary.json")).at("runs");
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0].at("status"), "ok");
+  EXPECT_NE(runs[1].at("status"), "ok");
 }
 
 TEST_F(CliTest, KukaRunWritesTablesAndEverySweptKey) {
