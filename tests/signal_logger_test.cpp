@@ -5,8 +5,8 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <new>
-#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -170,9 +170,9 @@ TEST(SignalLoggerTest, ALogThatDoesNotFitInMemoryThrowsAndLeavesAValidLogBehind)
   // 2^31 - 1 rows of 1 + 2 values: 48 GiB, more than any test machine has (the old logger's failed resize left a
   // dangling buffer that its destructor freed a second time).
   Rig rig;
-  std::optional<SignalLogger> log;
+  std::unique_ptr<SignalLogger> log;
   try {
-    log.emplace(std::numeric_limits<int>::max());
+    log = std::make_unique<SignalLogger>(std::numeric_limits<int>::max());
   } catch (const std::bad_alloc&) {
     SUCCEED() << "even the time column did not fit";
     return;

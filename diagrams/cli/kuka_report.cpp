@@ -124,6 +124,9 @@ std::string KukaSummaryJson(const KukaScenarioFile& file, const SweepResults<Kuk
     run["timeouts"] = r.timeouts;
     run["joint_limit_violations"] = r.joint_limit_violations;
     run["rejected_samples"] = r.rejected_samples;
+    run["gate_replaced_samples"] = r.gate_replaced_samples;
+    run["gate_relocks"] = r.gate_relocks;
+    run["untrusted_samples"] = r.untrusted_samples;
     run["accepted_hyperparameter_updates"] = r.accepted_hyperparameter_updates;
     run["rejected_hyperparameter_updates"] = r.rejected_hyperparameter_updates;
     AddGpFlags(run, r);
@@ -155,6 +158,9 @@ KukaRunResult KukaRunFromRecord(const nlohmann::ordered_json& record, const Kuka
   r.timeouts = run.Integer("timeouts");
   r.joint_limit_violations = run.Integer("joint_limit_violations");
   r.rejected_samples = run.Integer("rejected_samples");
+  r.gate_replaced_samples = run.Integer("gate_replaced_samples");
+  r.gate_relocks = run.Integer("gate_relocks");
+  r.untrusted_samples = run.Integer("untrusted_samples");
   r.accepted_hyperparameter_updates = run.Integer("accepted_hyperparameter_updates");
   r.rejected_hyperparameter_updates = run.Integer("rejected_hyperparameter_updates");
   run.ReadGpFlags(r);

@@ -49,6 +49,9 @@ std::string SummaryJson(const PlanarScenarioFile& file, const SweepResults<Plana
     run["mean_abs_offset"] = r.mean_abs_offset;
     run["mean_abs_gp_feedforward"] = r.mean_abs_gp_feedforward;
     run["rejected_samples"] = r.rejected_samples;
+    run["gate_replaced_samples"] = r.gate_replaced_samples;
+    run["gate_relocks"] = r.gate_relocks;
+    run["untrusted_samples"] = r.untrusted_samples;
     run["jitter_recoveries"] = r.jitter_recoveries;
     run["accepted_hyperparameter_updates"] = r.accepted_hyperparameter_updates;
     run["rejected_hyperparameter_updates"] = r.rejected_hyperparameter_updates;
@@ -74,6 +77,9 @@ PlanarRunResult PlanarRunFromRecord(const nlohmann::ordered_json& record, const 
   r.mean_abs_offset = run.Real("mean_abs_offset");
   r.mean_abs_gp_feedforward = run.Real("mean_abs_gp_feedforward");
   r.rejected_samples = run.Integer("rejected_samples");
+  r.gate_replaced_samples = run.Integer("gate_replaced_samples");
+  r.gate_relocks = run.Integer("gate_relocks");
+  r.untrusted_samples = run.Integer("untrusted_samples");
   r.jitter_recoveries = run.Integer("jitter_recoveries");
   r.accepted_hyperparameter_updates = run.Integer("accepted_hyperparameter_updates");
   r.rejected_hyperparameter_updates = run.Integer("rejected_hyperparameter_updates");

@@ -7,6 +7,8 @@
 #include <string>
 
 #include "blocks/gaussian_process_error_model.h"
+#include "blocks/measurement_gate.h"
+#include "blocks/sensor_fault_injector.h"
 #include "diagrams/controller_variant.h"
 #include "diagrams/divergence_bounds.h"
 #include "diagrams/kuka/kuka_disturbances.h"
@@ -60,6 +62,8 @@ struct KukaConfig {
 
   GaussianProcessErrorModel::Params gp;  ///< window, kappa, epsilon, steps, bounds
   IntegratorSettings integrator;         ///< SUNDIALS method for the arm
+  MeasurementGate::Params gate;          ///< gate.*: the measurement gate in front of the controller (off)
+  SensorFaultInjector::Params faults;    ///< faults.*: injected sensor faults on the measured positions (none)
   DivergenceBounds divergence;           ///< a run beyond these stops as diverged
 };
 

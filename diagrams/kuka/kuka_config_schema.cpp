@@ -10,6 +10,7 @@
 #include "diagrams/integrator_config_keys.h"
 #include "diagrams/kuka/kuka_disturbance_keys.h"
 #include "diagrams/kuka/kuka_policies.h"
+#include "diagrams/measurement_gate_config_keys.h"
 #include "diagrams/run_length_limits.h"
 #include "plants/provided_robots.h"
 
@@ -74,6 +75,8 @@ ConfigSchema<KukaConfig> MakeKukaConfigSchema() {
             "rigid body) or a URDF file of 7 joints (e.g. a fitted_model.urdf); '' = kuka_lwr4",
             [](C& c) -> std::string& { return c.model_urdf; });
   AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
+  AddMeasurementGateKeys<C>(s, [](C& c) -> MeasurementGate::Params& { return c.gate; });
+  AddSensorFaultKeys<C>(s, [](C& c) -> SensorFaultInjector::Params& { return c.faults; });
   AddIntegratorKeys<C>(s, [](C& c) -> IntegratorSettings& { return c.integrator; });
   AddDivergenceKeys<C>(s, [](C& c) -> DivergenceBounds& { return c.divergence; });
   s.Boolean("log_csv", "write a CSV log per run into the output directory", [](C& c) -> bool& { return c.log_csv; });

@@ -14,6 +14,7 @@
 #include "blocks/framework/logged_simulation.h"
 #include "blocks/noise_injector.h"
 #include "blocks/rbd_feedforward.h"
+#include "blocks/sensor_fault_injector.h"
 #include "diagrams/kuka/kuka_policies.h"
 #include "diagrams/run_status.h"
 #include "plants/chain_inverse_dynamics_model.h"
@@ -74,15 +75,29 @@ KukaScenario::KukaScenario(const KukaConfig& config) : config_(config) {
   const bool use_gp = config.variant == ControllerVariant::kGpConst;
   auto& torque = builder.Add<Adder>("torque", 1 + (use_offset ? 1 : 0) + (use_gp ? 1 : 0), n);
   auto& torque_noise = builder.Add<NoiseInjector>("torque_noise", KukaTorqueNoise(config.disturbances, config.seed));
+  // The measured positions the controller sees: the noisy encoders, optionally with injected sensor faults
+  // and behind the measurement gate (added after the other blocks so no block's noise stream changes).
+  OutputPort measured = encoder_noise.output("corrupted");
+  if (config.faults.InjectsFaults()) {
+    auto& faults = builder.Add<SensorFaultInjector>("sensor_faults", n, config.faults, dt);
+    builder.Connect(measured, faults.input("signal"));
+    measured = faults.output("corrupted");
+  }
+  if (config.gate.enabled) {
+    auto& gate = builder.Add<MeasurementGate>("measurement_gate", n, config.gate, dt);
+    builder.Connect(measured, gate.input("q"));
+    measured = gate.output("q");
+    gate_ = &gate;
+  }
 
   builder.Connect(plant.output("q"), encoder_noise.input("signal"));
-  builder.Connect(encoder_noise.output("corrupted"), estimator.input("q"));
+  builder.Connect(measured, estimator.input("q"));
   builder.Connect(estimator.output("qdd_actual"), acceleration_noise.input("signal"));
   builder.Connect(plant.output("q"), true_estimator.input("q"));
   builder.Connect(plant.output("q"), limits.input("q"));
-  builder.Connect(encoder_noise.output("corrupted"), sequencer.input("q"));
+  builder.Connect(measured, sequencer.input("q"));
   builder.Connect(estimator.output("qdot"), sequencer.input("qdot"));
-  builder.Connect(encoder_noise.output("corrupted"), feedforward.input("q"));
+  builder.Connect(measured, feedforward.input("q"));
   builder.Connect(estimator.output("qdot"), feedforward.input("qdot"));
   builder.Connect(sequencer.output("qdd_desired"), feedforward.input("qdd_desired"));
   builder.Connect(feedforward.output("tau_rbd"), torque.input("u0"));
@@ -91,7 +106,7 @@ KukaScenario::KukaScenario(const KukaConfig& config) : config_(config) {
     OffsetAdapter* offset = nullptr;
     if (config.offset_step == OffsetStep::kInertiaWeighted) {
       offset = &builder.Add<OffsetAdapter>("offset", model, config.learning_rate, config.offset_smoothing, dt);
-      builder.Connect(encoder_noise.output("corrupted"), offset->input("q"));
+      builder.Connect(measured, offset->input("q"));
     } else {
       offset = &builder.Add<OffsetAdapter>("offset", n, config.learning_rate, config.offset_smoothing, dt);
     }
@@ -101,8 +116,11 @@ KukaScenario::KukaScenario(const KukaConfig& config) : config_(config) {
     offset_ = offset;
   }
   if (use_gp) {
-    auto& gp = builder.Add<GaussianProcessErrorModel>("gp", model, config.gp, dt);
-    builder.Connect(encoder_noise.output("corrupted"), gp.input("q"));
+    GaussianProcessErrorModel::Params gp_params = config.gp;
+    gp_params.reads_sample_trusted = gate_ != nullptr;  // behind the gate, learn only from vouched samples
+    auto& gp = builder.Add<GaussianProcessErrorModel>("gp", model, gp_params, dt);
+    if (gate_) builder.Connect(gate_->output("sample_trusted"), gp.input("sample_trusted"));
+    builder.Connect(measured, gp.input("q"));
     builder.Connect(estimator.output("qdot"), gp.input("qdot"));
     builder.Connect(sequencer.output("qdd_desired"), gp.input("qdd_desired"));
     builder.Connect(acceleration_noise.output("corrupted"), gp.input("qdd_actual"));
@@ -131,6 +149,7 @@ void KukaScenario::SetInitialConditions(Context& context) const {
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kKukaJoints);
   plant_->SetState(context, home, zero);
   estimator_->SetInitialMotion(context, home, zero, zero);
+  if (gate_) gate_->SetInitialMotion(context, home, zero, zero);
   true_estimator_->SetInitialMotion(context, home, zero, zero);
   context.SetRandomSeed(static_cast<std::uint64_t>(config_.seed));
 }
@@ -199,6 +218,10 @@ KukaRunResult KukaScenario::Run(std::ostream* csv_log) const {
   result.tracking_error_position_by_decile = position_error_by_tenth.Means();
   result.max_abs_torque = torque.Max();
   const Context& context = simulation.simulator().context();
+  if (gate_) {
+    result.gate_replaced_samples = gate_->RejectedSamples(context);
+    result.gate_relocks = gate_->Relocks(context);
+  }
   if (offset_) {
     result.mean_abs_offset = offset.Mean();
     result.mean_abs_offset_per_joint = offset.MeanPerComponent();
@@ -208,6 +231,7 @@ KukaRunResult KukaScenario::Run(std::ostream* csv_log) const {
     result.mean_abs_gp_feedforward = feedforward.Mean();
     result.mean_abs_gp_feedforward_per_joint = feedforward.MeanPerComponent();
     result.rejected_samples += gp_->RejectedSamples(context);
+    result.untrusted_samples = gp_->UntrustedSamples(context);
     result.accepted_hyperparameter_updates = gp_->AcceptedUpdates(context);
     result.rejected_hyperparameter_updates = gp_->RejectedUpdates(context);
     result.gp_no_accepted_updates = result.accepted_hyperparameter_updates == 0;

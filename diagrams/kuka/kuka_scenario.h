@@ -10,6 +10,7 @@
 #include "blocks/gaussian_process_error_model.h"
 #include "blocks/joint_limit_monitor.h"
 #include "blocks/lqr_policy_sequencer.h"
+#include "blocks/measurement_gate.h"
 #include "blocks/offset_adapter.h"
 #include "diagrams/kuka/kuka_config.h"
 #include "diagrams/kuka/kuka_run_result.h"
@@ -45,6 +46,7 @@ class KukaScenario {
   const JointLimitMonitor* limits_ = nullptr;
   const OffsetAdapter* offset_ = nullptr;
   const GaussianProcessErrorModel* gp_ = nullptr;
+  const MeasurementGate* gate_ = nullptr;
   OutputPort torque_, desired_acceleration_, measured_acceleration_, true_acceleration_, goal_;
 };
 

@@ -5,6 +5,8 @@
 #include <cstdint>
 
 #include "blocks/gaussian_process_error_model.h"
+#include "blocks/measurement_gate.h"
+#include "blocks/sensor_fault_injector.h"
 #include "diagrams/controller_variant.h"
 #include "diagrams/divergence_bounds.h"
 #include "plants/planar_point_mass_plant.h"
@@ -35,6 +37,8 @@ struct PlanarConfig {
   PlanarPointMassPlant::Params plant;    ///< true M = 5 I plus unmodelled friction (eq. 12)
   GaussianProcessErrorModel::Params gp;  ///< window, kappa, epsilon, steps, bounds
   IntegratorSettings integrator;         ///< SUNDIALS method for the plant
+  MeasurementGate::Params gate;          ///< gate.*: the measurement gate in front of the controller (off)
+  SensorFaultInjector::Params faults;    ///< faults.*: injected sensor faults on the measured positions (none)
   DivergenceBounds divergence;           ///< a run beyond these stops as diverged
   bool log_csv = false;                  ///< stream the per-tick log to DIR/runNNNN_*.csv as the run goes
 };

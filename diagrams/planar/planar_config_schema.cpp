@@ -9,6 +9,7 @@
 #include "diagrams/divergence_config_keys.h"
 #include "diagrams/gaussian_process_config_keys.h"
 #include "diagrams/integrator_config_keys.h"
+#include "diagrams/measurement_gate_config_keys.h"
 #include "diagrams/run_length_limits.h"
 
 namespace idlearn {
@@ -68,6 +69,8 @@ ConfigSchema<PlanarConfig> MakePlanarConfigSchema() {
       .Real("plant.friction.smoothing_velocity", positive, "tanh smoothing velocity [m/s]",
             [](C& c) -> double& { return c.plant.friction.smoothing_velocity; });
   AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
+  AddMeasurementGateKeys<C>(s, [](C& c) -> MeasurementGate::Params& { return c.gate; });
+  AddSensorFaultKeys<C>(s, [](C& c) -> SensorFaultInjector::Params& { return c.faults; });
   AddIntegratorKeys<C>(s, [](C& c) -> IntegratorSettings& { return c.integrator; });
   AddDivergenceKeys<C>(s, [](C& c) -> DivergenceBounds& { return c.divergence; });
   s.Boolean("log_csv", "write a CSV log per run into the output directory", [](C& c) -> bool& {

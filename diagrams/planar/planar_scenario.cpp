@@ -11,6 +11,7 @@
 #include "blocks/framework/logged_simulation.h"
 #include "blocks/models/diagonal_inertia_model.h"
 #include "blocks/rbd_feedforward.h"
+#include "blocks/sensor_fault_injector.h"
 #include "blocks/tracking_policy.h"
 #include "diagrams/run_status.h"
 #include "solvers/means_by_tenth.h"
@@ -34,15 +35,29 @@ PlanarScenario::PlanarScenario(const PlanarConfig& config) : config_(config) {
   const bool use_offset = config.variant != ControllerVariant::kNone;
   const bool use_gp = config.variant == ControllerVariant::kGpConst;
   auto& torque = builder.Add<Adder>("torque", 1 + (use_offset ? 1 : 0) + (use_gp ? 1 : 0), kJoints);
+  // The measured positions the controller sees: the noisy encoder, optionally with injected sensor faults
+  // and behind the measurement gate (added after the other blocks so no block's noise stream changes).
+  OutputPort measured = noise.output("corrupted");
+  if (config.faults.InjectsFaults()) {
+    auto& faults = builder.Add<SensorFaultInjector>("sensor_faults", kJoints, config.faults, dt);
+    builder.Connect(measured, faults.input("signal"));
+    measured = faults.output("corrupted");
+  }
+  if (config.gate.enabled) {
+    auto& gate = builder.Add<MeasurementGate>("measurement_gate", kJoints, config.gate, dt);
+    builder.Connect(measured, gate.input("q"));
+    measured = gate.output("q");
+    gate_ = &gate;
+  }
 
   builder.Connect(plant.output("q"), noise.input("signal"));
-  builder.Connect(noise.output("corrupted"), estimator.input("q"));
+  builder.Connect(measured, estimator.input("q"));
   builder.Connect(trajectory.output("q_ref"), policy.input("q_ref"));
   builder.Connect(trajectory.output("qdot_ref"), policy.input("qdot_ref"));
   builder.Connect(trajectory.output("qdd_ref"), policy.input("qdd_ref"));
-  builder.Connect(noise.output("corrupted"), policy.input("q"));
+  builder.Connect(measured, policy.input("q"));
   builder.Connect(estimator.output("qdot"), policy.input("qdot"));
-  builder.Connect(noise.output("corrupted"), feedforward.input("q"));
+  builder.Connect(measured, feedforward.input("q"));
   builder.Connect(estimator.output("qdot"), feedforward.input("qdot"));
   builder.Connect(policy.output("qdd_desired"), feedforward.input("qdd_desired"));
   builder.Connect(feedforward.output("tau_rbd"), torque.input("u0"));
@@ -55,8 +70,11 @@ PlanarScenario::PlanarScenario(const PlanarConfig& config) : config_(config) {
     offset_ = &offset;
   }
   if (use_gp) {
-    auto& gp = builder.Add<GaussianProcessErrorModel>("gp", model, config.gp, dt);
-    builder.Connect(noise.output("corrupted"), gp.input("q"));
+    GaussianProcessErrorModel::Params gp_params = config.gp;
+    gp_params.reads_sample_trusted = gate_ != nullptr;  // behind the gate, learn only from vouched samples
+    auto& gp = builder.Add<GaussianProcessErrorModel>("gp", model, gp_params, dt);
+    if (gate_) builder.Connect(gate_->output("sample_trusted"), gp.input("sample_trusted"));
+    builder.Connect(measured, gp.input("q"));
     builder.Connect(estimator.output("qdot"), gp.input("qdot"));
     builder.Connect(policy.output("qdd_desired"), gp.input("qdd_desired"));
     builder.Connect(estimator.output("qdd_actual"), gp.input("qdd_actual"));
@@ -80,6 +98,7 @@ void PlanarScenario::SetInitialConditions(Context& context) const {
   trajectory_->Evaluate(0.0, q, qdot, qdd);
   plant_->SetState(context, q, qdot);
   estimator_->SetInitialMotion(context, q, qdot, qdd);
+  if (gate_) gate_->SetInitialMotion(context, q, qdot, qdd);
   context.SetRandomSeed(static_cast<std::uint64_t>(config_.seed));
 }
 
@@ -144,11 +163,16 @@ PlanarRunResult PlanarScenario::Run(std::ostream* csv_log) const {
     result.mean_abs_offset = offset.Mean();
     result.rejected_samples += offset_->RejectedSamples(simulator.context());
   }
+  if (gate_) {
+    result.gate_replaced_samples = gate_->RejectedSamples(simulator.context());
+    result.gate_relocks = gate_->Relocks(simulator.context());
+  }
   if (gp_) {
     const Context& context = simulator.context();
     result.mean_abs_gp_feedforward = psi.Mean();
     result.rejected_samples += gp_->RejectedSamples(context);
     result.jitter_recoveries = gp_->JitterRecoveries(context);
+    result.untrusted_samples = gp_->UntrustedSamples(context);
     result.accepted_hyperparameter_updates = gp_->AcceptedUpdates(context);
     result.rejected_hyperparameter_updates = gp_->RejectedUpdates(context);
     result.gp_no_accepted_updates = result.accepted_hyperparameter_updates == 0;

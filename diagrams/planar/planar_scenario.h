@@ -10,6 +10,7 @@
 #include "blocks/finite_difference_estimator.h"
 #include "blocks/framework/diagram.h"
 #include "blocks/gaussian_process_error_model.h"
+#include "blocks/measurement_gate.h"
 #include "blocks/noise_injector.h"
 #include "blocks/offset_adapter.h"
 #include "blocks/sinusoidal_trajectory.h"
@@ -48,6 +49,7 @@ class PlanarScenario {
   const FiniteDifferenceEstimator* estimator_ = nullptr;
   const OffsetAdapter* offset_ = nullptr;
   const GaussianProcessErrorModel* gp_ = nullptr;
+  const MeasurementGate* gate_ = nullptr;
   OutputPort torque_, desired_acceleration_, actual_acceleration_;
 };
 
