@@ -45,8 +45,11 @@ function(idlearn_library name folder)
                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/idlearn>)
   idlearn_configure(idlearn_${name} ${ARGN})
   if(IDLEARN_SANITIZE_FLAGS)
-    # Instrumented archives need the sanitizer runtimes wherever they are linked, also in consumers.
+    # Instrumented archives need the sanitizer runtimes wherever they are linked, also in consumers; and
+    # consumers must compile with the same -fsanitize: Eigen's heap layout depends on it (under ASan it
+    # allocates with its own aligned malloc, so a matrix freed by uninstrumented inline code is a bad free).
     target_link_options(idlearn_${name} INTERFACE ${IDLEARN_SANITIZE_FLAGS})
+    target_compile_options(idlearn_${name} INTERFACE ${IDLEARN_SANITIZE_FLAGS})
   endif()
   set_property(GLOBAL APPEND PROPERTY IDLEARN_LIBRARIES idlearn_${name})
 endfunction()

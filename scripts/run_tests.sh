@@ -15,6 +15,8 @@ if [ "$pass" != sanitize ]; then
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build -j2 && ctest --test-dir build --output-on-failure -j2
 fi
 if [ "$pass" != release ]; then
+  # third-party leaks we cannot fix, suppressed by name (also set by CMake on the gtest tests)
+  export LSAN_OPTIONS="suppressions=$PWD/cmake/lsan_suppressions.txt"
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIDLEARN_SANITIZE=address,undefined \
     -DIDLEARN_BUILD_BENCHMARKS=OFF && cmake --build build-asan -j2 && ctest --test-dir build-asan --output-on-failure -j2
 fi

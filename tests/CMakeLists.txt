@@ -6,7 +6,9 @@ add_executable(idlearn_tests ${IDLEARN_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/diagr
 target_link_libraries(idlearn_tests PRIVATE idlearn::idlearn GTest::gtest_main)
 idlearn_executable(idlearn_tests)
 include(GoogleTest)
-gtest_discover_tests(idlearn_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# Under LeakSanitizer, third-party leaks we cannot fix are suppressed by name (cmake/lsan_suppressions.txt).
+set(IDLEARN_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/cmake/lsan_suppressions.txt")
+gtest_discover_tests(idlearn_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${IDLEARN_TEST_ENVIRONMENT}")
 
 if(IDLEARN_BUILD_APPS)
   file(GLOB IDLEARN_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
@@ -18,7 +20,8 @@ if(IDLEARN_BUILD_APPS)
   target_compile_definitions(idlearn_cli_tests PRIVATE IDLEARN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              IDLEARN_BINARY_DIR="${PROJECT_BINARY_DIR}")
   idlearn_executable(idlearn_cli_tests)
-  gtest_discover_tests(idlearn_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(idlearn_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT
+                       "${IDLEARN_TEST_ENVIRONMENT}")
 endif()
 
 # The layering rule: no include from a lower layer to a higher one.

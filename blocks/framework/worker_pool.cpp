@@ -82,6 +82,7 @@ struct WorkerPoolState {
   alignas(kCacheLine) std::atomic<int> wake_generation{0};
   std::atomic<int> sleepers{0};
   std::atomic<bool> stop{false};
+  std::atomic<int> started{0};  // workers that have entered their loop (the constructor waits for all)
 
   // Caller-side bookkeeping.
   alignas(kCacheLine) std::atomic<bool> in_call{false};
@@ -167,6 +168,7 @@ void Stop(State& s) {
 
 void WorkerLoop(State& s) {
   int seen = 0;  // the constructor's generation: a worker that starts late still joins the first call
+  s.started.fetch_add(1, std::memory_order_release);
   for (;;) {
     WaitForCall(s, seen);
     seen = s.wake_generation.load(std::memory_order_acquire);
@@ -203,6 +205,8 @@ WorkerPool::WorkerPool(int num_threads, std::chrono::microseconds spin_before_sl
     Stop(s);
     throw;
   }
+  // Every thread has started (and made its start-up allocations) before the first call.
+  while (s.started.load(std::memory_order_acquire) < num_threads - 1) std::this_thread::yield();
 }
 
 WorkerPool::~WorkerPool() { Stop(*state_); }

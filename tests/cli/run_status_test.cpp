@@ -67,10 +67,12 @@ TEST_F(RunStatusTest, ALearningRateOfTwentyDivergesInsteadOfReportingMetres) {
 
 TEST_F(RunStatusTest, ACleanSweepIsAllOkWithExitCodeZero) {
   const fs::path out = scratch_ / "clean";
-  const Invocation r = Invoke({"run", "planar_single", "--set", "duration_sec=0.5", "--set", "log_csv=false", "--set",
+  // 2 s: the GP predicts once its window of 50 points has filled (0.5 s), so a shorter run is inert.
+  const Invocation r = Invoke({"run", "planar_single", "--set", "duration_sec=2", "--set", "log_csv=false", "--set",
                                "sweep.seed=[1,2]", "--quiet", "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const auto& run : Summary(out).at("runs")) {
+  const nlohmann::json summary = Summary(out);
+  for (const auto& run : summary.at("runs")) {
     EXPECT_EQ(run.at("status"), "ok");
     EXPECT_FALSE(run.contains("status_tick"));
     EXPECT_EQ(run.at("gp_no_accepted_updates"), false);
