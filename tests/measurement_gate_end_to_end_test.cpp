@@ -31,6 +31,7 @@
 #include "blocks/sensor_fault_injector.h"
 #include "blocks/sinusoidal_trajectory.h"
 #include "blocks/tracking_policy.h"
+#include "diagrams/measured_positions.h"
 #include "plants/planar_point_mass_plant.h"
 
 namespace idlearn {
@@ -60,10 +61,6 @@ struct LoopOutcome {
 /// Which learners read the gate's "sample_trusted".
 enum class TrustWiring { kNone, kGp, kGpAndOffset };
 
-/// The planar CONST loop (as the planar scenario builds it, with the planar study's defaults) with
-/// sensor faults after the position noise and, if `gate` is set, a MeasurementGate after them whose
-/// "sample_trusted" the learners of `wiring` read (by default the GP: see docs/measurement_gate.md for
-/// why not the offset adapter).
 /// The controller: policy gains and whether the GP error model feeds forward too (GP+CONST).
 struct Controller {
   double kp = 0.0;  // the planar study's feedforward policy
@@ -85,6 +82,10 @@ GaussianProcessErrorModel::Params PlanarGp() {
   return gp;
 }
 
+/// The planar CONST (or GP+CONST) loop (as the planar scenario builds it, with the planar study's defaults) with
+/// sensor faults after the position noise and, if `gate_params` is set (with enabled true), a MeasurementGate after
+/// them whose "sample_trusted" the learners of `wiring` read (by default the GP: see docs/measurement_gate.md for why
+/// not the offset adapter).
 LoopOutcome RunLoop(const SensorFaultInjector::Params& faults, const MeasurementGate::Params* gate_params,
                     const Controller& controller = {}, TrustWiring wiring = TrustWiring::kGp) {
   const bool trust = gate_params != nullptr && wiring != TrustWiring::kNone;
@@ -93,7 +94,6 @@ LoopOutcome RunLoop(const SensorFaultInjector::Params& faults, const Measurement
   auto& trajectory = builder.Add<SinusoidalTrajectory>("reference", SinusoidalTrajectory::PlanarFigureEight());
   auto& plant = builder.Add<PlanarPointMassPlant>("plant", PlanarPointMassPlant::Params{});
   auto& noise = builder.Add<NoiseInjector>("position_noise", NoiseInjector::GaussianNoise(kJoints, kNoiseStd));
-  auto& sensor = builder.Add<SensorFaultInjector>("sensor_faults", kJoints, faults, kDt);
   auto& estimator = builder.Add<FiniteDifferenceEstimator>("finite_difference", kJoints, kDt);
   auto& policy = builder.Add<TrackingPolicy>("policy", kJoints, controller.kp, controller.kd);
   auto model = std::make_shared<DiagonalInertiaModel>(Eigen::VectorXd::Constant(kJoints, 2.5));
@@ -101,14 +101,12 @@ LoopOutcome RunLoop(const SensorFaultInjector::Params& faults, const Measurement
   auto& offset = builder.Add<OffsetAdapter>("offset", kJoints, 0.5, 1.0, kDt, /*reads_sample_trusted=*/offset_trust);
   auto& torque = builder.Add<Adder>("torque", controller.gp ? 3 : 2, kJoints);
   builder.Connect(plant.output("q"), noise.input("signal"));
-  builder.Connect(noise.output("corrupted"), sensor.input("signal"));
-  OutputPort measured = sensor.output("corrupted");
-  MeasurementGate* gate = nullptr;
-  if (gate_params != nullptr) {
-    gate = &builder.Add<MeasurementGate>("measurement_gate", kJoints, *gate_params, kDt);
-    builder.Connect(measured, gate->input("q"));
-    measured = gate->output("q");
-  }
+  MeasurementGate::Params gate_settings;  // disabled unless given
+  if (gate_params != nullptr) gate_settings = *gate_params;
+  const MeasuredPositions measured_positions =
+      AddMeasuredPositions(builder, noise.output("corrupted"), kJoints, faults, gate_settings, kDt);
+  const OutputPort measured = measured_positions.q;
+  MeasurementGate* gate = measured_positions.gate;
   builder.Connect(measured, estimator.input("q"));
   builder.Connect(trajectory.output("q_ref"), policy.input("q_ref"));
   builder.Connect(trajectory.output("qdot_ref"), policy.input("qdot_ref"));

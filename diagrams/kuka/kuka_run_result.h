@@ -33,7 +33,7 @@ struct KukaRunResult {
   std::int64_t policy_switches = 0;                   ///< goal changes of the LQR sequencer
   std::int64_t timeouts = 0;                          ///< goal changes by timeout
   std::int64_t joint_limit_violations = 0;            ///< ticks with a joint outside its position limits
-  std::int64_t rejected_samples = 0;                  ///< non-finite measurements rejected by the learners
+  std::int64_t rejected_samples = 0;       ///< ticks whose non-finite measurement a learner refused (once each)
   std::int64_t gate_replaced_samples = 0;  ///< position samples the measurement gate replaced (once per tick)
   std::int64_t gate_relocks = 0;           ///< times the gate re-locked onto the measurement after a dropout
   std::int64_t untrusted_samples = 0;      ///< ticks the GP did not learn from (the gate did not vouch for them)

@@ -14,8 +14,10 @@
 #include "blocks/framework/logged_simulation.h"
 #include "blocks/noise_injector.h"
 #include "blocks/rbd_feedforward.h"
-#include "blocks/sensor_fault_injector.h"
+#include "diagrams/divergence_watch.h"
 #include "diagrams/kuka/kuka_policies.h"
+#include "diagrams/measured_positions.h"
+#include "diagrams/rejected_sample_ticks.h"
 #include "diagrams/run_status.h"
 #include "plants/chain_inverse_dynamics_model.h"
 #include "plants/kuka_lwr4_model.h"
@@ -75,20 +77,12 @@ KukaScenario::KukaScenario(const KukaConfig& config) : config_(config) {
   const bool use_gp = config.variant == ControllerVariant::kGpConst;
   auto& torque = builder.Add<Adder>("torque", 1 + (use_offset ? 1 : 0) + (use_gp ? 1 : 0), n);
   auto& torque_noise = builder.Add<NoiseInjector>("torque_noise", KukaTorqueNoise(config.disturbances, config.seed));
-  // The measured positions the controller sees: the noisy encoders, optionally with injected sensor faults
+  // The measured positions the controller sees: the noisy encoder, optionally with injected sensor faults
   // and behind the measurement gate (added after the other blocks so no block's noise stream changes).
-  OutputPort measured = encoder_noise.output("corrupted");
-  if (config.faults.InjectsFaults()) {
-    auto& faults = builder.Add<SensorFaultInjector>("sensor_faults", n, config.faults, dt);
-    builder.Connect(measured, faults.input("signal"));
-    measured = faults.output("corrupted");
-  }
-  if (config.gate.enabled) {
-    auto& gate = builder.Add<MeasurementGate>("measurement_gate", n, config.gate, dt);
-    builder.Connect(measured, gate.input("q"));
-    measured = gate.output("q");
-    gate_ = &gate;
-  }
+  const MeasuredPositions measured_positions =
+      AddMeasuredPositions(builder, encoder_noise.output("corrupted"), n, config.faults, config.gate, dt);
+  const OutputPort measured = measured_positions.q;
+  gate_ = measured_positions.gate;
 
   builder.Connect(plant.output("q"), encoder_noise.input("signal"));
   builder.Connect(measured, estimator.input("q"));
@@ -173,12 +167,7 @@ KukaRunResult KukaScenario::Run(std::ostream* csv_log) const {
   simulation.Log(torque_, "tau");
   if (offset_) simulation.Log(w, "w");
   if (gp_) simulation.Log(psi, "psi");
-  const DivergenceBounds& bounds = config_.divergence;
-  simulation.Watch(q, "q", bounds.max_abs_position);
-  simulation.Watch(plant_->output("qdot"), "qdot", bounds.max_abs_velocity);
-  simulation.Watch(torque_, "tau", bounds.max_abs_torque);
-  if (offset_) simulation.Watch(w, "w", bounds.max_abs_torque);
-  if (gp_) simulation.Watch(psi, "psi", bounds.max_abs_torque);
+  WatchForDivergence(simulation, config_.divergence, q, plant_->output("qdot"), torque_, w, psi);
 
   // The metrics, accumulated tick by tick: over the control ticks 0..K-1, the accelerations of tick k from the
   // evaluation of tick k+1 (1..K).
@@ -187,7 +176,9 @@ KukaRunResult KukaScenario::Run(std::ostream* csv_log) const {
       feedforward(n);
   MeansByTenth position_error_by_tenth(ticks);
   Eigen::VectorXd previous_desired = Eigen::VectorXd::Zero(n);
+  RejectedSampleTicks rejected_samples(offset_, gp_);
   simulation.AddMonitor([&](const Context& context) {
+    rejected_samples.Update(context);
     const std::int64_t k = context.tick();
     // qdd at tick k+1 is the acceleration of tick k: pair it with the desired value of tick k.
     if (k > 0) {
@@ -218,6 +209,8 @@ KukaRunResult KukaScenario::Run(std::ostream* csv_log) const {
   result.tracking_error_position_by_decile = position_error_by_tenth.Means();
   result.max_abs_torque = torque.Max();
   const Context& context = simulation.simulator().context();
+  rejected_samples.Update(context);  // a run stopped at a tick is not monitored there
+  result.rejected_samples = rejected_samples.ticks();
   if (gate_) {
     result.gate_replaced_samples = gate_->RejectedSamples(context);
     result.gate_relocks = gate_->Relocks(context);
@@ -225,12 +218,10 @@ KukaRunResult KukaScenario::Run(std::ostream* csv_log) const {
   if (offset_) {
     result.mean_abs_offset = offset.Mean();
     result.mean_abs_offset_per_joint = offset.MeanPerComponent();
-    result.rejected_samples += offset_->RejectedSamples(context);
   }
   if (gp_) {
     result.mean_abs_gp_feedforward = feedforward.Mean();
     result.mean_abs_gp_feedforward_per_joint = feedforward.MeanPerComponent();
-    result.rejected_samples += gp_->RejectedSamples(context);
     result.untrusted_samples = gp_->UntrustedSamples(context);
     result.accepted_hyperparameter_updates = gp_->AcceptedUpdates(context);
     result.rejected_hyperparameter_updates = gp_->RejectedUpdates(context);

@@ -22,7 +22,7 @@ struct PlanarRunResult {
   double mean_abs_offset = 0.0;              ///< mean |w| [N]
   double mean_abs_gp_feedforward = 0.0;      ///< mean |Psi| [N]
   double max_abs_position_error = 0.0;       ///< max |q_ref - q| [m]
-  std::int64_t rejected_samples = 0;         ///< non-finite measurements rejected by the learners
+  std::int64_t rejected_samples = 0;         ///< ticks whose non-finite measurement a learner refused (once each)
   std::int64_t gate_replaced_samples = 0;    ///< position samples the measurement gate replaced (once per tick)
   std::int64_t gate_relocks = 0;             ///< times the gate re-locked onto the measurement after a dropout
   std::int64_t untrusted_samples = 0;        ///< ticks the GP did not learn from (the gate did not vouch for them)

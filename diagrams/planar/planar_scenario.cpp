@@ -11,8 +11,10 @@
 #include "blocks/framework/logged_simulation.h"
 #include "blocks/models/diagonal_inertia_model.h"
 #include "blocks/rbd_feedforward.h"
-#include "blocks/sensor_fault_injector.h"
 #include "blocks/tracking_policy.h"
+#include "diagrams/divergence_watch.h"
+#include "diagrams/measured_positions.h"
+#include "diagrams/rejected_sample_ticks.h"
 #include "diagrams/run_status.h"
 #include "solvers/means_by_tenth.h"
 #include "solvers/running_abs_statistics.h"
@@ -37,18 +39,10 @@ PlanarScenario::PlanarScenario(const PlanarConfig& config) : config_(config) {
   auto& torque = builder.Add<Adder>("torque", 1 + (use_offset ? 1 : 0) + (use_gp ? 1 : 0), kJoints);
   // The measured positions the controller sees: the noisy encoder, optionally with injected sensor faults
   // and behind the measurement gate (added after the other blocks so no block's noise stream changes).
-  OutputPort measured = noise.output("corrupted");
-  if (config.faults.InjectsFaults()) {
-    auto& faults = builder.Add<SensorFaultInjector>("sensor_faults", kJoints, config.faults, dt);
-    builder.Connect(measured, faults.input("signal"));
-    measured = faults.output("corrupted");
-  }
-  if (config.gate.enabled) {
-    auto& gate = builder.Add<MeasurementGate>("measurement_gate", kJoints, config.gate, dt);
-    builder.Connect(measured, gate.input("q"));
-    measured = gate.output("q");
-    gate_ = &gate;
-  }
+  const MeasuredPositions measured_positions =
+      AddMeasuredPositions(builder, noise.output("corrupted"), kJoints, config.faults, config.gate, dt);
+  const OutputPort measured = measured_positions.q;
+  gate_ = measured_positions.gate;
 
   builder.Connect(plant.output("q"), noise.input("signal"));
   builder.Connect(measured, estimator.input("q"));
@@ -125,16 +119,13 @@ PlanarRunResult PlanarScenario::Run(std::ostream* csv_log) const {
   const OutputPort q = plant_->output("q");
   const OutputPort w = offset_ ? offset_->output("w") : OutputPort{};
   const OutputPort gp_psi = gp_ ? gp_->output("psi") : OutputPort{};
-  const DivergenceBounds& bounds = config_.divergence;
-  simulation.Watch(q, "q", bounds.max_abs_position);
-  simulation.Watch(plant_->output("qdot"), "qdot", bounds.max_abs_velocity);
-  simulation.Watch(torque_, "tau", bounds.max_abs_torque);
-  if (offset_) simulation.Watch(w, "w", bounds.max_abs_torque);
-  if (gp_) simulation.Watch(gp_psi, "psi", bounds.max_abs_torque);
+  WatchForDivergence(simulation, config_.divergence, q, plant_->output("qdot"), torque_, w, gp_psi);
   RunningAbsStatistics position_error(kJoints), acceleration_error(kJoints), offset(kJoints), psi(kJoints);
   MeansByTenth position_error_by_tenth(ticks);
   Eigen::VectorXd previous_desired = Eigen::VectorXd::Zero(kJoints);
+  RejectedSampleTicks rejected_samples(offset_, gp_);
   simulation.AddMonitor([&](const Context& context) {
+    rejected_samples.Update(context);
     const std::int64_t k = context.tick();
     if (k >= ticks) return;
     const ConstVectorView reference = context.output(q_ref), position = context.output(q);
@@ -158,10 +149,11 @@ PlanarRunResult PlanarScenario::Run(std::ostream* csv_log) const {
   result.tracking_error_position = position_error.Mean();
   result.tracking_error_position_by_decile = position_error_by_tenth.Means();
   result.max_abs_position_error = position_error.Max();
+  rejected_samples.Update(simulator.context());  // a run stopped at a tick is not monitored there
+  result.rejected_samples = rejected_samples.ticks();
   if (acceleration_error.samples() > 0) result.tracking_error_acceleration = acceleration_error.Mean();
   if (offset_) {
     result.mean_abs_offset = offset.Mean();
-    result.rejected_samples += offset_->RejectedSamples(simulator.context());
   }
   if (gate_) {
     result.gate_replaced_samples = gate_->RejectedSamples(simulator.context());
@@ -170,7 +162,6 @@ PlanarRunResult PlanarScenario::Run(std::ostream* csv_log) const {
   if (gp_) {
     const Context& context = simulator.context();
     result.mean_abs_gp_feedforward = psi.Mean();
-    result.rejected_samples += gp_->RejectedSamples(context);
     result.jitter_recoveries = gp_->JitterRecoveries(context);
     result.untrusted_samples = gp_->UntrustedSamples(context);
     result.accepted_hyperparameter_updates = gp_->AcceptedUpdates(context);
