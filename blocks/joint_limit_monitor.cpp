@@ -1,23 +1,13 @@
 #include "blocks/joint_limit_monitor.h"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "blocks/framework/context.h"
+#include "solvers/message_number.h"
 
 namespace idlearn {
-namespace {
-
-std::string Format(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
-
-}  // namespace
-
 JointLimitMonitor::JointLimitMonitor(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, double period_sec)
     : lower_(lower), upper_(upper) {
   const std::string prefix = "JointLimitMonitor: ";
@@ -32,12 +22,12 @@ JointLimitMonitor::JointLimitMonitor(const Eigen::VectorXd& lower, const Eigen::
       throw std::invalid_argument(prefix + "lower" + joint + " and upper" + joint + " must be finite");
     }
     if (!(lower[j] < upper[j])) {
-      throw std::invalid_argument(prefix + "lower" + joint + " must be < upper" + joint + ", got " + Format(lower[j]) +
-                                  " >= " + Format(upper[j]));
+      throw std::invalid_argument(prefix + "lower" + joint + " must be < upper" + joint + ", got " +
+                                  MessageNumber(lower[j]) + " >= " + MessageNumber(upper[j]));
     }
   }
   if (!std::isfinite(period_sec) || !(period_sec > 0.0)) {
-    throw std::invalid_argument(prefix + "period_sec must be finite and > 0, got " + Format(period_sec));
+    throw std::invalid_argument(prefix + "period_sec must be finite and > 0, got " + MessageNumber(period_sec));
   }
   q_ = DeclareInputPort("q", static_cast<int>(lower.size()));
   DeclareOutputPort("violations", 1, &JointLimitMonitor::CalcViolations, DependsOn::Nothing());

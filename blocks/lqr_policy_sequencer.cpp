@@ -2,23 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "blocks/framework/context.h"
 #include "solvers/lqr.h"
+#include "solvers/message_number.h"
 
 namespace idlearn {
 namespace {
 
 constexpr const char* kBlock = "LqrPolicySequencer: ";
-
-std::string Format(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
 
 [[noreturn]] void Reject(const std::string& problem) { throw std::invalid_argument(kBlock + problem); }
 
@@ -33,14 +27,14 @@ Eigen::VectorXd PerJoint(const Eigen::VectorXd& values, int num_joints, const ch
   for (Eigen::Index j = 0; j < values.size(); ++j) {
     if (!valid(values[j])) {
       const std::string element = values.size() == 1 ? std::string(field) : field + ("[" + std::to_string(j) + "]");
-      Reject(element + " must be " + range + ", got " + Format(values[j]));
+      Reject(element + " must be " + range + ", got " + MessageNumber(values[j]));
     }
   }
   return values.size() == 1 ? Eigen::VectorXd::Constant(num_joints, values[0]) : values;
 }
 
 void CheckScalar(double value, bool valid, const char* field, const std::string& range) {
-  if (!valid) Reject(std::string(field) + " must be " + range + ", got " + Format(value));
+  if (!valid) Reject(std::string(field) + " must be " + range + ", got " + MessageNumber(value));
 }
 
 }  // namespace
@@ -75,7 +69,7 @@ LqrPolicySequencer::LqrPolicySequencer(const Params& params)
   CheckScalar(params.velocity_tolerance, positive(params.velocity_tolerance), "velocity_tolerance", "finite and > 0");
   CheckScalar(params.period_sec, positive(params.period_sec), "period_sec", "finite and > 0");
   CheckScalar(params.timeout_sec, std::isfinite(params.timeout_sec) && params.timeout_sec >= params.period_sec,
-              "timeout_sec", "finite and >= period_sec (" + Format(params.period_sec) + ")");
+              "timeout_sec", "finite and >= period_sec (" + MessageNumber(params.period_sec) + ")");
   if (after_last_goal_ != AfterLastGoal::kHold && after_last_goal_ != AfterLastGoal::kCycle) {
     Reject("after_last_goal must be kHold or kCycle");
   }

@@ -2,39 +2,28 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "blocks/framework/context.h"
+#include "solvers/message_number.h"
 
 namespace idlearn {
-namespace {
-
-/// `value` as short text ("0.001", "1e-05", "nan", "-inf") for error messages.
-std::string Quoted(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
-
-}  // namespace
-
 MeasurementGate::MeasurementGate(int num_joints, const Params& params, double period_sec)
     : num_joints_(num_joints), params_(params), period_sec_(period_sec) {
   if (num_joints < 1) {
     throw std::invalid_argument("MeasurementGate: num_joints must be >= 1, got " + std::to_string(num_joints));
   }
   if (!(period_sec > 0.0) || !std::isfinite(period_sec)) {
-    throw std::invalid_argument("MeasurementGate: period_sec must be finite and > 0, got " + Quoted(period_sec));
+    throw std::invalid_argument("MeasurementGate: period_sec must be finite and > 0, got " + MessageNumber(period_sec));
   }
   if (!(params.max_acceleration > 0.0) || !std::isfinite(params.max_acceleration)) {
     throw std::invalid_argument("MeasurementGate: max_acceleration must be finite and > 0 [units/s^2], got " +
-                                Quoted(params.max_acceleration));
+                                MessageNumber(params.max_acceleration));
   }
   if (!(params.noise_allowance >= 0.0) || !std::isfinite(params.noise_allowance)) {
     throw std::invalid_argument("MeasurementGate: noise_allowance must be finite and >= 0 [units], got " +
-                                Quoted(params.noise_allowance));
+                                MessageNumber(params.noise_allowance));
   }
   if (params.max_consecutive_replacements < 1 || params.max_consecutive_replacements > kMaxConsecutiveReplacements) {
     throw std::invalid_argument("MeasurementGate: max_consecutive_replacements must be in [1, " +

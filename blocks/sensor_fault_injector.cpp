@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "blocks/framework/context.h"
 #include "solvers/counter_based_normal.h"
+#include "solvers/message_number.h"
 
 namespace idlearn {
 namespace {
@@ -17,16 +17,10 @@ constexpr std::uint64_t kNaNStream = 0;
 constexpr std::uint64_t kSpikeStream = 1;
 constexpr std::uint64_t kDropoutStream = 2;
 
-std::string Quoted(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
-
 void CheckProbability(const char* name, double value) {
   if (!(value >= 0.0 && value <= 1.0)) {
     throw std::invalid_argument(std::string("SensorFaultInjector: ") + name + " must be in [0, 1], got " +
-                                Quoted(value));
+                                MessageNumber(value));
   }
 }
 
@@ -36,13 +30,15 @@ SensorFaultInjector::SensorFaultInjector(int size, const Params& params, double 
     : size_(size), params_(params) {
   if (size < 1) throw std::invalid_argument("SensorFaultInjector: size must be >= 1, got " + std::to_string(size));
   if (!(period_sec > 0.0) || !std::isfinite(period_sec)) {
-    throw std::invalid_argument("SensorFaultInjector: period_sec must be finite and > 0, got " + Quoted(period_sec));
+    throw std::invalid_argument("SensorFaultInjector: period_sec must be finite and > 0, got " +
+                                MessageNumber(period_sec));
   }
   CheckProbability("nan_probability", params.nan_probability);
   CheckProbability("spike_probability", params.spike_probability);
   CheckProbability("dropout_probability", params.dropout_probability);
   if (!std::isfinite(params.spike_size)) {
-    throw std::invalid_argument("SensorFaultInjector: spike_size must be finite, got " + Quoted(params.spike_size));
+    throw std::invalid_argument("SensorFaultInjector: spike_size must be finite, got " +
+                                MessageNumber(params.spike_size));
   }
   if (params.dropout_ticks < 1 || params.dropout_ticks > kMaxDropoutTicks) {
     throw std::invalid_argument("SensorFaultInjector: dropout_ticks must be in [1, " +
@@ -62,7 +58,7 @@ SensorFaultInjector::SensorFaultInjector(int size, const Params& params, double 
                                   std::to_string(fault.joint));
     }
     if (!std::isfinite(fault.spike)) {
-      throw std::invalid_argument(where + "spike must be finite, got " + Quoted(fault.spike));
+      throw std::invalid_argument(where + "spike must be finite, got " + MessageNumber(fault.spike));
     }
   }
   signal_ = DeclareInputPort("signal", size);

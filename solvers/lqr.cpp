@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "solvers/message_number.h"
+
 namespace idlearn {
 namespace {
 
@@ -21,17 +23,10 @@ constexpr int kMaxRefinements = 3;
 
 std::string Shape(const Eigen::MatrixXd& m) { return std::to_string(m.rows()) + "x" + std::to_string(m.cols()); }
 
-std::string Format(std::complex<double> value) {
+std::string ComplexText(std::complex<double> value) {
   std::ostringstream text;
   text.precision(6);
   text << value.real() << (value.imag() < 0.0 ? "-" : "+") << std::abs(value.imag()) << "i";
-  return text.str();
-}
-
-std::string Format(double value) {
-  std::ostringstream text;
-  text.precision(6);
-  text << value;
   return text.str();
 }
 
@@ -48,11 +43,11 @@ void CheckSymmetricSemidefinite(const Eigen::MatrixXd& m, const char* name, bool
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(0.5 * (m + m.transpose()), Eigen::EigenvaluesOnly);
   const double smallest = eigen.eigenvalues().minCoeff();
   if (definite && !(smallest > 1e-14 * scale)) {
-    Reject(std::string(name) + " must be positive definite (smallest eigenvalue " + Format(smallest) + ")");
+    Reject(std::string(name) + " must be positive definite (smallest eigenvalue " + MessageNumber(smallest) + ")");
   }
   if (!definite && smallest < -1e-12 * scale) {
     Reject(std::string(name) + " must be positive semidefinite, it is indefinite (smallest eigenvalue " +
-           Format(smallest) + ")");
+           MessageNumber(smallest) + ")");
   }
 }
 
@@ -81,11 +76,11 @@ void CheckStabilizableAndNoUnobservableAxisModes(const Eigen::MatrixXd& a, const
     const std::complex<double> lambda = eigen.eigenvalues()(i);
     if (lambda.real() < -axis_tolerance) continue;
     if (PbhSmallestSingularValue(a, lambda, b, true) <= controllability_tolerance) {
-      Reject("(A, B) is not stabilizable: the mode of A at eigenvalue " + Format(lambda) +
+      Reject("(A, B) is not stabilizable: the mode of A at eigenvalue " + ComplexText(lambda) +
              " (real part >= 0) is not controllable from B");
     }
     if (lambda.real() <= axis_tolerance && PbhSmallestSingularValue(a, lambda, q, false) <= observability_tolerance) {
-      Reject("no stabilizing solution: the mode of A at eigenvalue " + Format(lambda) +
+      Reject("no stabilizing solution: the mode of A at eigenvalue " + ComplexText(lambda) +
              " on the imaginary axis is not observable from Q (the Hamiltonian has imaginary eigenvalues)");
     }
   }
@@ -204,7 +199,7 @@ Eigen::Matrix<double, 1, 2> DoubleIntegratorLqrGain(double position_weight, doub
     const bool ok = std::isfinite(value) && (strictly_positive ? value > 0.0 : value >= 0.0);
     if (!ok) {
       throw std::invalid_argument(std::string("DoubleIntegratorLqrGain: ") + name + " must be finite and " +
-                                  (strictly_positive ? "> 0" : ">= 0") + ", got " + Format(value));
+                                  (strictly_positive ? "> 0" : ">= 0") + ", got " + MessageNumber(value));
     }
   };
   check(position_weight, true, "position_weight (qp)");

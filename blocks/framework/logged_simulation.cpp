@@ -1,11 +1,11 @@
 #include "blocks/framework/logged_simulation.h"
 
 #include <cmath>
-#include <cstdio>
 #include <exception>
 #include <stdexcept>
 
 #include "blocks/framework/tick_timing.h"
+#include "solvers/message_number.h"
 
 namespace idlearn {
 namespace {
@@ -18,18 +18,12 @@ std::int64_t CheckedTicks(std::int64_t ticks) {
   return ticks;
 }
 
-std::string Number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.6g", value);
-  return text;
-}
-
 }  // namespace
 
 std::string BoundViolation::Describe() const {
   const std::string name = signal + "[" + std::to_string(component) + "]";
-  if (!std::isfinite(value)) return name + " = " + Number(value) + " is not finite";
-  return name + " = " + Number(value) + " is beyond the bound |" + signal + "| <= " + Number(bound);
+  if (!std::isfinite(value)) return name + " = " + MessageNumber(value) + " is not finite";
+  return name + " = " + MessageNumber(value) + " is beyond the bound |" + signal + "| <= " + MessageNumber(bound);
 }
 
 LoggedSimulation::LoggedSimulation(const Diagram& diagram, const SimulatorOptions& options, std::int64_t ticks,
@@ -50,7 +44,7 @@ void LoggedSimulation::Log(OutputPort port, const std::string& label) {
 void LoggedSimulation::Watch(OutputPort port, const std::string& label, double bound) {
   if (port.block == nullptr) throw std::invalid_argument("LoggedSimulation: null port watched as '" + label + "'");
   if (!(bound > 0.0)) {
-    throw std::invalid_argument("LoggedSimulation: bound of '" + label + "' must be > 0, got " + Number(bound));
+    throw std::invalid_argument("LoggedSimulation: bound of '" + label + "' must be > 0, got " + MessageNumber(bound));
   }
   watched_.push_back({port, label, bound});
 }
