@@ -9,6 +9,7 @@
 
 #include "diagrams/config_error.h"
 #include "tests/allocation_counter.h"
+#include "tests/cli/nested_yaml_aliases.h"
 #include "tests/error_message_assertions.h"
 
 namespace idlearn {
@@ -36,22 +37,6 @@ std::string AliasedList(const std::string& value, int uses) {
   std::string yaml = "value: &a " + value + "\nsweep:\n  seed: [";
   for (int i = 0; i < uses; ++i) yaml += i ? ", *a" : "*a";
   return yaml + "]\n";
-}
-
-/// The "billion laughs" of `levels` levels: level 0 holds ten strings, each further level ten aliases of the
-/// level below, as a map (`maps`, keys a..j) or as a list; the last level would expand to 10^levels strings.
-std::string NestedAliases(int levels, bool maps) {
-  auto level = [maps](int index, const std::string& item) {
-    const std::string name = "l" + std::to_string(index);
-    std::string text = name + ": &" + name + (maps ? " {" : " [");
-    for (char key = 'a'; key < 'a' + 10; ++key) {
-      text += (key == 'a' ? "" : ", ") + (maps ? std::string(1, key) + ": " : std::string()) + item;
-    }
-    return text + (maps ? "}\n" : "]\n");
-  };
-  std::string yaml = "" + level(0, "lol");
-  for (int i = 1; i < levels; ++i) yaml += level(i, "*l" + std::to_string(i - 1));
-  return yaml;
 }
 
 TEST(ScenarioDocumentTest, EntriesAreTheFlattenedLeavesInFileOrderThenTheOverrides) {
@@ -129,7 +114,7 @@ TEST(ScenarioDocumentTest, AnAliasOfAMapOrAListIsRefused) {
 TEST(ScenarioDocumentTest, NestedAliasesAreRefusedAtTheFirstAliasWithBoundedMemory) {
   for (const bool maps : {true, false}) {
     SCOPED_TRACE(maps ? "maps" : "lists");
-    const std::string yaml = NestedAliases(9, maps);  // would expand to 10^9 strings
+    const std::string yaml = testing::NestedAliases(9, maps);  // would expand to 10^9 strings
     EXPECT_LT(yaml.size(), 1200u);
     std::int64_t allocations = 0;
     {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tests/cli/idlearn_program_fixture.h"
+#include "tests/cli/nested_yaml_aliases.h"
 
 namespace idlearn {
 namespace {
@@ -24,22 +25,6 @@ std::string WriteScenario(const fs::path& scratch, const std::string& name, cons
   const fs::path path = scratch / name;
   std::ofstream(path, std::ios::binary) << text;
   return path.string();
-}
-
-/// The "billion laughs" of `levels` levels: level 0 holds ten strings, each further level ten aliases of the
-/// level below, as a map (`maps`, keys a..j) or as a list; the last level would expand to 10^levels strings.
-std::string NestedAliases(int levels, bool maps) {
-  auto level = [maps](int index, const std::string& item) {
-    const std::string name = "l" + std::to_string(index);
-    std::string text = name + ": &" + name + (maps ? " {" : " [");
-    for (char key = 'a'; key < 'a' + 10; ++key) {
-      text += (key == 'a' ? "" : ", ") + (maps ? std::string(1, key) + ": " : std::string()) + item;
-    }
-    return text + (maps ? "}\n" : "]\n");
-  };
-  std::string yaml = "scenario: planar\n" + level(0, "lol");
-  for (int i = 1; i < levels; ++i) yaml += level(i, "*l" + std::to_string(i - 1));
-  return yaml;
 }
 
 /// Expects `r` to be a usage error whose message holds every one of `parts`.
@@ -79,7 +64,8 @@ TEST_F(ScenarioLoadingCliTest, KeysGivenTwiceAreUsageErrorsNamingTheKeyAndBothLi
 }
 
 TEST_F(ScenarioLoadingCliTest, NestedAliasesAreAUsageErrorNamingTheAlias) {
-  const std::string yaml = NestedAliases(9, true);  // 0.8 KB that would expand to 10^9 strings
+  const std::string yaml =
+      testing::NestedAliases(9, true, "scenario: planar\n");  // 0.8 KB that would expand to 10^9 strings
   ASSERT_LT(yaml.size(), 1200u);
   const std::string path = WriteScenario(scratch_, "laughs.yaml", yaml);
   ExpectRefused(Invoke({"run", path, "--quiet"}), {path, "line 3", "alias '*l0'", "map or a list"}, "laughs");
