@@ -195,6 +195,28 @@ Eigen::VectorXd Query(const Script& s, std::int64_t k) {
   return query;
 }
 
+/// Expects the model's output at each of the `ticks` ticks of `record` to be the kappa-smoothed dense posterior
+/// mean of the points ingested before it (0 while fewer than min_points), finite, to 1e-9; returns how many
+/// points the reference ingested.
+int ExpectSmoothedPosteriorMeans(const Record& record, const Script& script,
+                                 const GaussianProcessErrorModel::Params& params, int ticks) {
+  ReferenceWindow window{{}, {}, params.window_size};
+  const double kappa = params.prediction_smoothing;
+  Eigen::VectorXd psi = Eigen::VectorXd::Zero(kJoints);
+  for (int k = 0; k < ticks; ++k) {
+    EXPECT_EQ(record.window_count[k], window.count()) << "tick " << k;
+    for (int j = 0; j < kJoints; ++j) {
+      psi[j] = (1.0 - kappa) * psi[j] + (window.count() >= params.min_points
+                                             ? kappa * window.PosteriorMean(Query(script, k), j, params.initial)
+                                             : 0.0);
+    }
+    EXPECT_TRUE(record.psi[k].allFinite()) << "tick " << k;
+    EXPECT_LT((record.psi[k] - psi).cwiseAbs().maxCoeff(), 1e-9) << "tick " << k;
+    window.Update(script, k);
+  }
+  return window.ingested;
+}
+
 void ExpectSameTheta(const GpHyperparameters& a, const GpHyperparameters& b) {
   EXPECT_EQ(a.noise_std, b.noise_std);
   EXPECT_EQ(a.signal_std, b.signal_std);
@@ -251,21 +273,7 @@ TEST(GaussianProcessErrorModelTest, NonFiniteAccelerationIsRejectedAndNotIngeste
   EXPECT_EQ(record.window_count[13], record.window_count[12]);
   EXPECT_EQ(record.rejected_samples, 2);
 
-  ReferenceWindow window{{}, {}, params.window_size};
-  const double kappa = params.prediction_smoothing;
-  Eigen::VectorXd psi = Eigen::VectorXd::Zero(kJoints);
-  for (int k = 0; k < kTicks; ++k) {
-    ASSERT_EQ(record.window_count[k], window.count()) << "tick " << k;
-    for (int j = 0; j < kJoints; ++j) {
-      psi[j] = (1.0 - kappa) * psi[j] + (window.count() >= params.min_points
-                                             ? kappa * window.PosteriorMean(Query(script, k), j, params.initial)
-                                             : 0.0);
-    }
-    ASSERT_TRUE(record.psi[k].allFinite()) << "tick " << k;
-    EXPECT_LT((record.psi[k] - psi).cwiseAbs().maxCoeff(), 1e-9) << "tick " << k;
-    window.Update(script, k);
-  }
-  EXPECT_EQ(window.ingested, kTicks - 1 - 2);
+  EXPECT_EQ(ExpectSmoothedPosteriorMeans(record, script, params, kTicks), kTicks - 1 - 2);
 }
 
 TEST(GaussianProcessErrorModelTest, AnUntrustedTickAddsNoPointAndPredictionGoesOn) {
@@ -282,20 +290,7 @@ TEST(GaussianProcessErrorModelTest, AnUntrustedTickAddsNoPointAndPredictionGoesO
 
   // Reference: the dense posterior of the window of the trusted ticks' points (the 1e4 bursts of the
   // untrusted ticks would move it far).
-  ReferenceWindow window{{}, {}, params.window_size};
-  const double kappa = params.prediction_smoothing;
-  Eigen::VectorXd psi = Eigen::VectorXd::Zero(kJoints);
-  for (int k = 0; k < kTicks; ++k) {
-    ASSERT_EQ(record.window_count[k], window.count()) << "tick " << k;
-    for (int j = 0; j < kJoints; ++j) {
-      psi[j] = (1.0 - kappa) * psi[j] + (window.count() >= params.min_points
-                                             ? kappa * window.PosteriorMean(Query(script, k), j, params.initial)
-                                             : 0.0);
-    }
-    EXPECT_LT((record.psi[k] - psi).cwiseAbs().maxCoeff(), 1e-9) << "tick " << k;
-    window.Update(script, k);
-  }
-  EXPECT_EQ(window.ingested, kTicks - 1 - 3);
+  EXPECT_EQ(ExpectSmoothedPosteriorMeans(record, script, params, kTicks), kTicks - 1 - 3);
 }
 
 TEST(GaussianProcessErrorModelTest, AnUntrustedTickIsBitIdenticalToASampleNeverIngested) {

@@ -87,6 +87,35 @@ Eigen::VectorXd SmoothTargets(const Eigen::MatrixXd& inputs, std::mt19937& rng, 
   return y;
 }
 
+/// A window of `capacity` points that a stream fills in ring order (point t in slot t mod capacity), as the GP
+/// error model keeps its points.
+struct SlidingWindow {
+  SlidingWindow(int dimension, int capacity) : inputs(dimension, capacity), targets(capacity), capacity(capacity) {}
+  /// Puts point `t` of the stream into its slot and returns the slot.
+  int Add(const Eigen::MatrixXd& stream, const Eigen::VectorXd& stream_targets, int t) {
+    const int slot = t % capacity;
+    inputs.col(slot) = stream.col(t);
+    targets(slot) = stream_targets(t);
+    count = std::min(count + 1, capacity);
+    return slot;
+  }
+  /// The squared distances between the points held.
+  Eigen::MatrixXd SquaredDistances() const {
+    Eigen::MatrixXd d(count, count);
+    SquaredExponentialGp::ComputeSquaredDistances(points(), d);
+    return d;
+  }
+  Eigen::Block<const Eigen::MatrixXd, Eigen::Dynamic, Eigen::Dynamic, true> points() const {
+    return inputs.leftCols(count);
+  }
+  Eigen::VectorBlock<const Eigen::VectorXd> values() const { return targets.head(count); }
+
+  Eigen::MatrixXd inputs;
+  Eigen::VectorXd targets;
+  int capacity;
+  int count = 0;
+};
+
 // ---- Tests ----
 
 TEST(SquaredExponentialGpTest, SquaredDistancesMatchDirectDifferences) {
@@ -162,26 +191,20 @@ TEST(SquaredExponentialGpTest, IncrementalFitsOfASlidingWindowMatchFreshFits) {
   std::mt19937 rng(23);
   const Eigen::MatrixXd stream = RandomInputs(kDimension, 120, rng, 0.8);
   const Eigen::VectorXd stream_targets = SmoothTargets(stream, rng, 0.05);
-  Eigen::MatrixXd window(kDimension, kCapacity);
-  Eigen::VectorXd targets(kCapacity);
+  SlidingWindow window(kDimension, kCapacity);
   SquaredExponentialGp gp(kCapacity);
   GpHyperparameters theta{0.1, 1.2, 1.5};
-  int count = 0;
   for (int t = 0; t < 100; ++t) {
-    const int slot = t % kCapacity;
-    window.col(slot) = stream.col(t);
-    targets(slot) = stream_targets(t);
-    count = std::min(count + 1, kCapacity);
-    if (count < 2) continue;
+    window.Add(stream, stream_targets, t);
+    if (window.count < 2) continue;
     if (t % 9 == 0) theta.length_scale *= 1.1;  // a full refit
     if (t % 13 == 0) gp.SaveCheckpoint();       // the fit goes to the other slot
     if (t % 13 == 3) gp.DiscardCheckpoint();
-    Eigen::MatrixXd d(count, count);
-    SquaredExponentialGp::ComputeSquaredDistances(window.leftCols(count), d);
+    const Eigen::MatrixXd d = window.SquaredDistances();
     const int repeats = t % 17 == 0 ? 2 : 1;  // the second fit sees unchanged data
-    for (int r = 0; r < repeats; ++r) ASSERT_TRUE(gp.Fit(d, targets.head(count), theta)) << "t = " << t;
+    for (int r = 0; r < repeats; ++r) ASSERT_TRUE(gp.Fit(d, window.values(), theta)) << "t = " << t;
     SquaredExponentialGp fresh(kCapacity);
-    ASSERT_TRUE(fresh.Fit(d, targets.head(count), theta));
+    ASSERT_TRUE(fresh.Fit(d, window.values(), theta));
     EXPECT_LT(RelativeError(gp.alpha(), fresh.alpha()), 1e-11) << "t = " << t;
     EXPECT_NEAR(gp.log_marginal_likelihood(), fresh.log_marginal_likelihood(),
                 1e-12 * std::abs(fresh.log_marginal_likelihood()))
@@ -190,8 +213,8 @@ TEST(SquaredExponentialGpTest, IncrementalFitsOfASlidingWindowMatchFreshFits) {
     const Eigen::MatrixXd l_fresh = fresh.cholesky_factor().triangularView<Eigen::Lower>();
     EXPECT_LT(RelativeError(l, l_fresh), 1e-12) << "t = " << t;
     EXPECT_LT(RelativeError(gp.LogLikelihoodGradient(), fresh.LogLikelihoodGradient()), 1e-10) << "t = " << t;
-    Eigen::VectorXd to_query(count);
-    SquaredExponentialGp::ComputeSquaredDistancesToPoint(window.leftCols(count), stream.col(t + 1), to_query);
+    Eigen::VectorXd to_query(window.count);
+    SquaredExponentialGp::ComputeSquaredDistancesToPoint(window.points(), stream.col(t + 1), to_query);
     EXPECT_NEAR(gp.Predict(to_query), fresh.Predict(to_query), 1e-11) << "t = " << t;
   }
   EXPECT_EQ(gp.jitter_recoveries(), 0);
@@ -220,20 +243,14 @@ TEST(SquaredExponentialGpTest, ChangedPointUpdatesMatchFreshFitsOverLongChains) 
   std::mt19937 rng(29);
   const Eigen::MatrixXd stream = RandomInputs(kDimension, kTicks, rng, 0.6);
   const Eigen::VectorXd stream_targets = SmoothTargets(stream, rng, 0.05);
-  Eigen::MatrixXd window(kDimension, kCapacity);
-  Eigen::VectorXd targets(kCapacity);
+  SlidingWindow window(kDimension, kCapacity);
   SquaredExponentialGp gp(kCapacity);
   const GpHyperparameters theta{0.05, 1.0, 2.0};
-  int count = 0;
   for (int t = 0; t < kTicks; ++t) {
-    const int slot = t % kCapacity;
-    window.col(slot) = stream.col(t);
-    targets(slot) = stream_targets(t);
-    count = std::min(count + 1, kCapacity);
-    Eigen::MatrixXd d(count, count);
-    SquaredExponentialGp::ComputeSquaredDistances(window.leftCols(count), d);
-    ASSERT_TRUE(gp.FitChangedPoint(d, targets.head(count), theta, slot)) << "t = " << t;
-    ExpectEqualsFreshFit(gp, d, targets.head(count), theta, 1e-10, t);
+    const int slot = window.Add(stream, stream_targets, t);
+    const Eigen::MatrixXd d = window.SquaredDistances();
+    ASSERT_TRUE(gp.FitChangedPoint(d, window.values(), theta, slot)) << "t = " << t;
+    ExpectEqualsFreshFit(gp, d, window.values(), theta, 1e-10, t);
   }
   // All but the first fit (nothing to update) and one fresh factorisation per capacity() updates.
   const std::int64_t fresh_factorisations = 1 + (kTicks - 1) / (kCapacity + 1);
@@ -398,28 +415,23 @@ TEST(SquaredExponentialGpTest, ChangedPointUpdatesApplyTheSingularityTestLikeFre
   Eigen::MatrixXd stream = RandomInputs(kDimension, kTicks, rng, 0.8);
   for (int t = 10; t < kTicks; t += 30) stream.col(t) = stream.col(t - 4);
   const Eigen::VectorXd stream_targets = SmoothTargets(stream, rng, 0.05);
-  Eigen::MatrixXd window(kDimension, kCapacity);
-  Eigen::VectorXd targets(kCapacity);
+  SlidingWindow window(kDimension, kCapacity);
   SquaredExponentialGp gp(kCapacity);
   const GpHyperparameters theta{1e-4, 1e3, 1.0};
-  int count = 0, jittered = 0;
+  int jittered = 0;
   for (int t = 0; t < kTicks; ++t) {
-    const int slot = t % kCapacity;
-    window.col(slot) = stream.col(t);
-    targets(slot) = stream_targets(t);
-    count = std::min(count + 1, kCapacity);
-    Eigen::MatrixXd d(count, count);
-    SquaredExponentialGp::ComputeSquaredDistances(window.leftCols(count), d);
-    ASSERT_TRUE(gp.FitChangedPoint(d, targets.head(count), theta, slot)) << "t = " << t;
+    const int slot = window.Add(stream, stream_targets, t);
+    const Eigen::MatrixXd d = window.SquaredDistances();
+    ASSERT_TRUE(gp.FitChangedPoint(d, window.values(), theta, slot)) << "t = " << t;
     bool has_duplicate = false;
-    for (int i = 0; i < count; ++i)
-      for (int j = 0; j < i; ++j) has_duplicate = has_duplicate || window.col(i) == window.col(j);
+    for (int i = 0; i < window.count; ++i)
+      for (int j = 0; j < i; ++j) has_duplicate = has_duplicate || window.inputs.col(i) == window.inputs.col(j);
     EXPECT_EQ(gp.jitter() > 0.0, has_duplicate) << "t = " << t;
     jittered += has_duplicate;
     SquaredExponentialGp fresh(kCapacity);
-    ASSERT_TRUE(fresh.Fit(d, targets.head(count), theta));
+    ASSERT_TRUE(fresh.Fit(d, window.values(), theta));
     EXPECT_EQ(gp.jitter(), fresh.jitter()) << "t = " << t;
-    ExpectEqualsFreshFit(gp, d, targets.head(count), theta, 1e-9, t);
+    ExpectEqualsFreshFit(gp, d, window.values(), theta, 1e-9, t);
   }
   EXPECT_GT(jittered, 0);
   EXPECT_EQ(gp.jitter_recoveries(), jittered);
