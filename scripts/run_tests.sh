@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite (docs/build_types.md):
 #   release   build/ in Release, every test: the README's test command
-#   sanitize  build-asan/ in RelWithDebInfo with IDLEARN_SANITIZE=address,undefined, every test again
-#             (benchmarks are not built: ctest does not run them; see docs/build_types.md)
+#   sanitize  build-asan/ in RelWithDebInfo (flags -Og -g1) with IDLEARN_SANITIZE=address,undefined, every
+#             test again (benchmarks are not built: ctest does not run them; see docs/build_types.md)
 #   all       both, release first (the default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,6 +17,7 @@ fi
 if [ "$pass" != release ]; then
   # third-party leaks we cannot fix, suppressed by name (also set by CMake on the gtest tests)
   export LSAN_OPTIONS="suppressions=$PWD/cmake/lsan_suppressions.txt"
+  # -Og -g1: a third of the compile time of -O2 -g under both sanitizers, lines kept (docs/build_types.md)
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIDLEARN_SANITIZE=address,undefined \
-    -DIDLEARN_BUILD_BENCHMARKS=OFF && cmake --build build-asan -j2 && ctest --test-dir build-asan --output-on-failure -j2
+    -DIDLEARN_BUILD_BENCHMARKS=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-Og -g1 -DNDEBUG" && cmake --build build-asan -j2 && ctest --test-dir build-asan --output-on-failure -j2
 fi
