@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "blocks/framework/block.h"
+#include "blocks/motion_estimator.h"
 
 namespace idlearn {
 
@@ -17,7 +17,7 @@ namespace idlearn {
 /// Algorithm 1, line 5: qdd_a^t is computed from q^{t+1}). Both outputs feed through from "q".
 /// Start-up: set the history with SetInitialMotion() so tick 0 sees the true initial motion instead of
 /// a step from zero.
-class FiniteDifferenceEstimator final : public Block {
+class FiniteDifferenceEstimator final : public MotionEstimator {
  public:
   /// `num_joints` >= 1, `period_sec` > 0 (the sample period dt).
   FiniteDifferenceEstimator(int num_joints, double period_sec);
@@ -25,9 +25,9 @@ class FiniteDifferenceEstimator final : public Block {
   /// Fills the history as if the joints had moved with constant acceleration `qdd0` through (q0, qdot0)
   /// at t = 0: q[-1] = q0 - qdot0 dt + qdd0 dt^2 / 2, q[-2] = q0 - 2 qdot0 dt + 2 qdd0 dt^2.
   void SetInitialMotion(Context& context, const Eigen::VectorXd& q0, const Eigen::VectorXd& qdot0,
-                        const Eigen::VectorXd& qdd0) const;
+                        const Eigen::VectorXd& qdd0) const override;
 
-  int num_joints() const { return num_joints_; }
+  int num_joints() const override { return num_joints_; }
   double period_sec() const { return period_sec_; }
 
  private:

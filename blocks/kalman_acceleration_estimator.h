@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 
-#include "blocks/framework/block.h"
+#include "blocks/motion_estimator.h"
 
 namespace idlearn {
 
@@ -33,7 +33,7 @@ namespace idlearn {
 /// A sample with a non-finite entry is skipped as a whole (every joint predicts only: x[k|k] = x-,
 /// x[k-1|k] = x[k-1|k-1]), counted once per tick in RejectedSamples(), and never ingested.
 /// Each tick allocates nothing.
-class KalmanAccelerationEstimator final : public Block {
+class KalmanAccelerationEstimator final : public MotionEstimator {
  public:
   /// `num_joints` >= 1, `period_sec` = dt finite and > 0 [s], `measurement_std` finite and > 0 [units],
   /// `jerk_psd` finite and > 0 [units^2/s^5]. Throws std::invalid_argument naming the parameter, its
@@ -45,7 +45,7 @@ class KalmanAccelerationEstimator final : public Block {
   /// t = 0: x[-1|-1] = F^-1 [q0, qdot0, qdd0], so tick 0 predicts exactly (q0, qdot0, qdd0). Throws
   /// std::invalid_argument for vectors not of size num_joints() or not finite.
   void SetInitialMotion(Context& context, const Eigen::VectorXd& q0, const Eigen::VectorXd& qdot0,
-                        const Eigen::VectorXd& qdd0) const;
+                        const Eigen::VectorXd& qdd0) const override;
 
   /// Ticks whose sample had a non-finite entry (skipped: predict only), once per tick.
   std::int64_t RejectedSamples(const Context& context) const;
@@ -65,7 +65,7 @@ class KalmanAccelerationEstimator final : public Block {
   /// The covariance Q of the discretised white jerk over one period.
   const Eigen::Matrix3d& process_covariance() const { return process_covariance_; }
 
-  int num_joints() const { return num_joints_; }
+  int num_joints() const override { return num_joints_; }
   double period_sec() const { return period_sec_; }
   double measurement_std() const { return measurement_std_; }
   double jerk_psd() const { return jerk_psd_; }

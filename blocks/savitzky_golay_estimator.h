@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "blocks/framework/block.h"
+#include "blocks/motion_estimator.h"
 
 namespace idlearn {
 
@@ -30,7 +30,7 @@ namespace idlearn {
 /// Both outputs feed through from "q". Start-up: the history starts at zero (tick 0 sees a step from 0)
 /// unless SetInitialMotion() fills it. Each tick costs two dot products of length m per joint and
 /// allocates nothing.
-class SavitzkyGolayEstimator final : public Block {
+class SavitzkyGolayEstimator final : public MotionEstimator {
  public:
   static constexpr int kMinWindowSize = 3;
   static constexpr int kMaxWindowSize = 200;
@@ -49,7 +49,7 @@ class SavitzkyGolayEstimator final : public Block {
   /// FiniteDifferenceEstimator::SetInitialMotion). Throws std::invalid_argument for vectors not of size
   /// num_joints() or not finite.
   void SetInitialMotion(Context& context, const Eigen::VectorXd& q0, const Eigen::VectorXd& qdot0,
-                        const Eigen::VectorXd& qdd0) const;
+                        const Eigen::VectorXd& qdd0) const override;
 
   /// Weights w (size `window_size`, oldest sample first) such that sum_i w_i q[k-m+1+i] is the
   /// `derivative`-th time derivative, at t_k - `lag_ticks` dt, of the least-squares polynomial of order
@@ -70,7 +70,7 @@ class SavitzkyGolayEstimator final : public Block {
   /// ||w2||_2 [1/s^2]: std of "qdd_actual" per unit std of white position noise.
   double AccelerationNoiseGain() const { return acceleration_weights_.norm(); }
 
-  int num_joints() const { return num_joints_; }
+  int num_joints() const override { return num_joints_; }
   double period_sec() const { return period_sec_; }
   int window_size() const { return window_size_; }
   int polynomial_order() const { return polynomial_order_; }

@@ -12,6 +12,7 @@
 #include "diagrams/controller_variant.h"
 #include "diagrams/divergence_bounds.h"
 #include "diagrams/kuka/kuka_disturbances.h"
+#include "diagrams/motion_estimator_choice.h"
 #include "diagrams/offset_step.h"
 #include "solvers/ode_integrator.h"
 
@@ -62,6 +63,7 @@ struct KukaConfig {
 
   GaussianProcessErrorModel::Params gp;  ///< window, kappa, epsilon, steps, bounds
   IntegratorSettings integrator;         ///< SUNDIALS method for the arm
+  MotionEstimatorChoice estimator;       ///< estimator.*: qdot and qdd_actual (finite differences)
   MeasurementGate::Params gate;          ///< gate.*: the measurement gate in front of the controller (off)
   SensorFaultInjector::Params faults;    ///< faults.*: injected sensor faults on the measured positions (none)
   DivergenceBounds divergence;           ///< a run beyond these stops as diverged

@@ -11,6 +11,7 @@
 #include "diagrams/kuka/kuka_disturbance_keys.h"
 #include "diagrams/kuka/kuka_policies.h"
 #include "diagrams/measurement_gate_config_keys.h"
+#include "diagrams/motion_estimator_config_keys.h"
 #include "diagrams/run_length_limits.h"
 #include "plants/provided_robots.h"
 
@@ -75,6 +76,7 @@ ConfigSchema<KukaConfig> MakeKukaConfigSchema() {
             "rigid body) or a URDF file of 7 joints (e.g. a fitted_model.urdf); '' = kuka_lwr4",
             [](C& c) -> std::string& { return c.model_urdf; });
   AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
+  AddMotionEstimatorKeys<C>(s, [](C& c) -> MotionEstimatorChoice& { return c.estimator; });
   AddMeasurementGateKeys<C>(s, [](C& c) -> MeasurementGate::Params& { return c.gate; });
   AddSensorFaultKeys<C>(s, [](C& c) -> SensorFaultInjector::Params& { return c.faults; });
   AddIntegratorKeys<C>(s, [](C& c) -> IntegratorSettings& { return c.integrator; });

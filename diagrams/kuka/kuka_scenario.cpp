@@ -17,6 +17,7 @@
 #include "diagrams/divergence_watch.h"
 #include "diagrams/kuka/kuka_policies.h"
 #include "diagrams/measured_positions.h"
+#include "diagrams/motion_estimator_choice.h"
 #include "diagrams/rejected_sample_ticks.h"
 #include "diagrams/run_status.h"
 #include "plants/chain_inverse_dynamics_model.h"
@@ -66,7 +67,7 @@ KukaScenario::KukaScenario(const KukaConfig& config) : config_(config) {
   auto& sequencer = builder.Add<LqrPolicySequencer>("policy", KukaPolicySequencerParams(config.policy, settings));
   auto& plant = builder.Add<ChainPlant>("arm", chain, TrueArm(config));
   auto& encoder_noise = builder.Add<NoiseInjector>("encoder_noise", KukaEncoderNoise(config.disturbances));
-  auto& estimator = builder.Add<FiniteDifferenceEstimator>("finite_difference", n, dt);
+  MotionEstimator& estimator = AddMotionEstimator(builder, n, dt, config.estimator);
   auto& acceleration_noise =
       builder.Add<NoiseInjector>("acceleration_noise", KukaAccelerationNoise(config.disturbances));
   auto& true_estimator = builder.Add<FiniteDifferenceEstimator>("true_finite_difference", n, dt);

@@ -11,6 +11,7 @@
 #include "blocks/joint_limit_monitor.h"
 #include "blocks/lqr_policy_sequencer.h"
 #include "blocks/measurement_gate.h"
+#include "blocks/motion_estimator.h"
 #include "blocks/offset_adapter.h"
 #include "diagrams/kuka/kuka_config.h"
 #include "diagrams/kuka/kuka_run_result.h"
@@ -41,7 +42,7 @@ class KukaScenario {
   std::unique_ptr<Diagram> diagram_;
   const ChainPlant* plant_ = nullptr;
   const LqrPolicySequencer* sequencer_ = nullptr;
-  const FiniteDifferenceEstimator* estimator_ = nullptr;
+  const MotionEstimator* estimator_ = nullptr;
   const FiniteDifferenceEstimator* true_estimator_ = nullptr;
   const JointLimitMonitor* limits_ = nullptr;
   const OffsetAdapter* offset_ = nullptr;

@@ -9,6 +9,7 @@
 #include "blocks/sensor_fault_injector.h"
 #include "diagrams/controller_variant.h"
 #include "diagrams/divergence_bounds.h"
+#include "diagrams/motion_estimator_choice.h"
 #include "plants/planar_point_mass_plant.h"
 #include "solvers/ode_integrator.h"
 
@@ -37,6 +38,7 @@ struct PlanarConfig {
   PlanarPointMassPlant::Params plant;    ///< true M = 5 I plus unmodelled friction (eq. 12)
   GaussianProcessErrorModel::Params gp;  ///< window, kappa, epsilon, steps, bounds
   IntegratorSettings integrator;         ///< SUNDIALS method for the plant
+  MotionEstimatorChoice estimator;       ///< estimator.*: qdot and qdd_actual (finite differences)
   MeasurementGate::Params gate;          ///< gate.*: the measurement gate in front of the controller (off)
   SensorFaultInjector::Params faults;    ///< faults.*: injected sensor faults on the measured positions (none)
   DivergenceBounds divergence;           ///< a run beyond these stops as diverged

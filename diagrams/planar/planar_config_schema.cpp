@@ -10,6 +10,7 @@
 #include "diagrams/gaussian_process_config_keys.h"
 #include "diagrams/integrator_config_keys.h"
 #include "diagrams/measurement_gate_config_keys.h"
+#include "diagrams/motion_estimator_config_keys.h"
 #include "diagrams/run_length_limits.h"
 
 namespace idlearn {
@@ -69,6 +70,7 @@ ConfigSchema<PlanarConfig> MakePlanarConfigSchema() {
       .Real("plant.friction.smoothing_velocity", positive, "tanh smoothing velocity [m/s]",
             [](C& c) -> double& { return c.plant.friction.smoothing_velocity; });
   AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
+  AddMotionEstimatorKeys<C>(s, [](C& c) -> MotionEstimatorChoice& { return c.estimator; });
   AddMeasurementGateKeys<C>(s, [](C& c) -> MeasurementGate::Params& { return c.gate; });
   AddSensorFaultKeys<C>(s, [](C& c) -> SensorFaultInjector::Params& { return c.faults; });
   AddIntegratorKeys<C>(s, [](C& c) -> IntegratorSettings& { return c.integrator; });

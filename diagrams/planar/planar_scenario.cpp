@@ -14,6 +14,7 @@
 #include "blocks/tracking_policy.h"
 #include "diagrams/divergence_watch.h"
 #include "diagrams/measured_positions.h"
+#include "diagrams/motion_estimator_choice.h"
 #include "diagrams/rejected_sample_ticks.h"
 #include "diagrams/run_status.h"
 #include "solvers/means_by_tenth.h"
@@ -30,7 +31,7 @@ PlanarScenario::PlanarScenario(const PlanarConfig& config) : config_(config) {
   auto& trajectory = builder.Add<SinusoidalTrajectory>("reference", SinusoidalTrajectory::PlanarFigureEight());
   auto& plant = builder.Add<PlanarPointMassPlant>("plant", config.plant);
   auto& noise = builder.Add<NoiseInjector>("position_noise", NoiseInjector::GaussianNoise(kJoints, config.noise_std));
-  auto& estimator = builder.Add<FiniteDifferenceEstimator>("finite_difference", kJoints, dt);
+  MotionEstimator& estimator = AddMotionEstimator(builder, kJoints, dt, config.estimator);
   auto& policy = builder.Add<TrackingPolicy>("policy", kJoints, config.policy_kp, config.policy_kd);
   auto model = std::make_shared<DiagonalInertiaModel>(Eigen::VectorXd::Constant(kJoints, config.model_mass_kg));
   auto& feedforward = builder.Add<RbdFeedforward>("rbd_feedforward", model);

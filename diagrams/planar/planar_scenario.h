@@ -7,10 +7,10 @@
 #include <memory>
 #include <string>
 
-#include "blocks/finite_difference_estimator.h"
 #include "blocks/framework/diagram.h"
 #include "blocks/gaussian_process_error_model.h"
 #include "blocks/measurement_gate.h"
+#include "blocks/motion_estimator.h"
 #include "blocks/noise_injector.h"
 #include "blocks/offset_adapter.h"
 #include "blocks/sinusoidal_trajectory.h"
@@ -46,7 +46,7 @@ class PlanarScenario {
   std::unique_ptr<Diagram> diagram_;
   const SinusoidalTrajectory* trajectory_ = nullptr;
   const PlanarPointMassPlant* plant_ = nullptr;
-  const FiniteDifferenceEstimator* estimator_ = nullptr;
+  const MotionEstimator* estimator_ = nullptr;
   const OffsetAdapter* offset_ = nullptr;
   const GaussianProcessErrorModel* gp_ = nullptr;
   const MeasurementGate* gate_ = nullptr;
