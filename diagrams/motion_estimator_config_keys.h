@@ -14,10 +14,17 @@
 
 namespace idlearn {
 
-/// Declares the estimator.* keys of `schema` on the choice `estimator` returns, and the check that the
-/// Savitzky-Golay order is below its window. estimator.kind is finite_difference by default (the paper's).
+/// Builds `choice`'s estimator at `period_sec` [s] once; throws ConfigError naming `source`, the estimator.*
+/// keys and the estimator's own message if it cannot be built.
+void CheckMotionEstimatorBuilds(const MotionEstimatorChoice& choice, double period_sec, const std::string& source);
+
+/// Declares the estimator.* keys of `schema` on the choice `estimator` returns, and the checks at load that
+/// the Savitzky-Golay order is below its window and that the chosen estimator can be built at the control
+/// period `period_sec` returns (e.g. a Kalman filter whose noise ratio has no finite Riccati solution).
+/// estimator.kind is finite_difference by default (the paper's).
 template <class Config>
-void AddMotionEstimatorKeys(ConfigSchema<Config>& schema, std::function<MotionEstimatorChoice&(Config&)> estimator) {
+void AddMotionEstimatorKeys(ConfigSchema<Config>& schema, std::function<MotionEstimatorChoice&(Config&)> estimator,
+                            std::function<double(const Config&)> period_sec) {
   schema
       .Choice(
           "estimator.kind", MotionEstimatorChoice::kAllowedKinds,
@@ -49,7 +56,7 @@ void AddMotionEstimatorKeys(ConfigSchema<Config>& schema, std::function<MotionEs
       .Real("estimator.jerk_psd", ConfigRange::Positive(),
             "kalman: spectral density of the white jerk of the constant-acceleration model [m^2/s^5 or rad^2/s^5]",
             [estimator](Config& c) -> double& { return estimator(c).jerk_psd; })
-      .CrossCheck([estimator](const Config& c, const std::string& source) {
+      .CrossCheck([estimator, period_sec](const Config& c, const std::string& source) {
         Config copy = c;
         const MotionEstimatorChoice& choice = estimator(copy);
         if (choice.kind == MotionEstimatorChoice::Kind::kSavitzkyGolay &&
@@ -57,6 +64,7 @@ void AddMotionEstimatorKeys(ConfigSchema<Config>& schema, std::function<MotionEs
           throw ConfigError(source + ": key 'estimator.polynomial_order' (" + std::to_string(choice.polynomial_order) +
                             ") must be below estimator.window_size (" + std::to_string(choice.window_size) + ")");
         }
+        CheckMotionEstimatorBuilds(choice, period_sec(c), source);
       });
 }
 

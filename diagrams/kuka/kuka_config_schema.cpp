@@ -76,7 +76,8 @@ ConfigSchema<KukaConfig> MakeKukaConfigSchema() {
             "rigid body) or a URDF file of 7 joints (e.g. a fitted_model.urdf); '' = kuka_lwr4",
             [](C& c) -> std::string& { return c.model_urdf; });
   AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
-  AddMotionEstimatorKeys<C>(s, [](C& c) -> MotionEstimatorChoice& { return c.estimator; });
+  AddMotionEstimatorKeys<C>(
+      s, [](C& c) -> MotionEstimatorChoice& { return c.estimator; }, [](const C& c) { return c.control_period_sec; });
   AddMeasurementGateKeys<C>(s, [](C& c) -> MeasurementGate::Params& { return c.gate; });
   AddSensorFaultKeys<C>(s, [](C& c) -> SensorFaultInjector::Params& { return c.faults; });
   AddIntegratorKeys<C>(s, [](C& c) -> IntegratorSettings& { return c.integrator; });

@@ -70,7 +70,8 @@ ConfigSchema<PlanarConfig> MakePlanarConfigSchema() {
       .Real("plant.friction.smoothing_velocity", positive, "tanh smoothing velocity [m/s]",
             [](C& c) -> double& { return c.plant.friction.smoothing_velocity; });
   AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
-  AddMotionEstimatorKeys<C>(s, [](C& c) -> MotionEstimatorChoice& { return c.estimator; });
+  AddMotionEstimatorKeys<C>(
+      s, [](C& c) -> MotionEstimatorChoice& { return c.estimator; }, [](const C& c) { return c.control_period_sec; });
   AddMeasurementGateKeys<C>(s, [](C& c) -> MeasurementGate::Params& { return c.gate; });
   AddSensorFaultKeys<C>(s, [](C& c) -> SensorFaultInjector::Params& { return c.faults; });
   AddIntegratorKeys<C>(s, [](C& c) -> IntegratorSettings& { return c.integrator; });

@@ -59,6 +59,9 @@ TEST(MotionEstimatorKeysTest, BadValuesAreRefusedNamingTheKeyAndTheRange) {
   EXPECT_TRUE(refused({"estimator.jerk_psd=.inf"}, {"estimator.jerk_psd"}));
   EXPECT_TRUE(refused({"estimator.kind=savitzky_golay", "estimator.window_size=5", "estimator.polynomial_order=5"},
                       {"estimator.polynomial_order", "(5)", "below estimator.window_size (5)"}));
+  // A Kalman filter whose noise ratio has no finite Riccati solution is refused at load, not in the run.
+  EXPECT_TRUE(refused({"estimator.kind=kalman", "estimator.measurement_std=1e-300"},
+                      {"estimator.*", "estimator.kind kalman", "control_period_sec 0.01", "measurement_std"}));
   // The order only has to be below the window for the filter that uses it.
   EXPECT_EQ(FirstPlanarRun({"estimator.window_size=5", "estimator.polynomial_order=5"}).estimator.kind,
             Kind::kFiniteDifference);
