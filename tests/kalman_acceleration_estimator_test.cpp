@@ -195,6 +195,39 @@ TEST(KalmanAccelerationEstimatorTest, SteadyStateGainIsTheLimitOfTheTimeVaryingR
   }
 }
 
+TEST(KalmanAccelerationEstimatorTest, SteadyStateSatisfiesTheRiccatiEquationOverFiftySixDecadesOfNoiseRatio) {
+  // lambda = S dt^5 / sigma^2 from 1e-40 to 1e16 in steps of 100x (dt = 0.001, sigma = 1e-4): the solution
+  // is a fixed point of one prediction and one measurement update, entry by entry relative to the
+  // diagonal, and the closed loop is stable.
+  const double dt = 0.001, sigma = 1e-4;
+  for (int decade = -40; decade <= 16; decade += 2) {
+    const double lambda = std::pow(10.0, decade);
+    const double jerk_psd = lambda * sigma * sigma / std::pow(dt, 5);
+    const KalmanAccelerationEstimator estimator(1, dt, sigma, jerk_psd);
+    const Eigen::Matrix3d& f = estimator.transition();
+    const Eigen::Matrix3d& p = estimator.steady_state_covariance();
+    const Eigen::Matrix3d& predicted = estimator.predicted_covariance();
+    const Eigen::Matrix3d next_predicted = f * p * f.transpose() + estimator.process_covariance();
+    const Eigen::Vector3d gain = predicted.col(0) / (predicted(0, 0) + sigma * sigma);
+    // Joseph form: P - K H P- cancels where P- is far above sigma^2 (large lambda).
+    Eigen::Matrix3d i_minus_kh = Eigen::Matrix3d::Identity();
+    i_minus_kh.col(0) -= gain;
+    const Eigen::Matrix3d next_filtered =
+        i_minus_kh * predicted * i_minus_kh.transpose() + sigma * sigma * gain * gain.transpose();
+    for (int i = 0; i < 3; ++i) {
+      ASSERT_TRUE(std::isfinite(estimator.steady_state_gain()[i])) << "lambda " << lambda;
+      EXPECT_NEAR(estimator.steady_state_gain()[i], gain[i], 1e-9 * std::abs(gain[i])) << "lambda " << lambda;
+      for (int c = 0; c < 3; ++c) {
+        const double scale_p = std::sqrt(predicted(i, i) * predicted(c, c));
+        const double scale_f = std::sqrt(p(i, i) * p(c, c));
+        EXPECT_NEAR(next_predicted(i, c), predicted(i, c), 1e-8 * scale_p) << "lambda " << lambda;
+        EXPECT_NEAR(next_filtered(i, c), p(i, c), 1e-8 * scale_f) << "lambda " << lambda;
+      }
+    }
+    EXPECT_LT(ClosedLoopRadius(estimator), 1.0) << "lambda " << lambda;
+  }
+}
+
 TEST(KalmanAccelerationEstimatorTest, ErrorVariancesApproachTheSteadyStateCovariances) {
   // The truth is the filter's own model: white jerk of density S, exactly discretised, measured with
   // white noise sigma. The errors' sample variances must then be the covariances the filter predicts:
