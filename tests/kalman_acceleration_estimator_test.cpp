@@ -25,26 +25,13 @@
 #include "blocks/framework/simulator.h"
 #include "tests/allocation_counter.h"
 #include "tests/error_message_assertions.h"
+#include "tests/motion_estimator_run.h"
 
 namespace idlearn {
 namespace {
 
 constexpr double kDt = 0.001;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-/// Outputs "q" = column `tick` of a table (joints x ticks), reading no input.
-class ScriptedPositions final : public Block {
- public:
-  explicit ScriptedPositions(Eigen::MatrixXd columns) : columns_(std::move(columns)) {
-    DeclareOutputPort(
-        "q", static_cast<int>(columns_.rows()),
-        [this](const BlockContext& c, VectorView out) { out = columns_.col(static_cast<Eigen::Index>(c.tick())); },
-        DependsOn::Nothing());
-  }
-
- private:
-  Eigen::MatrixXd columns_;
-};
 
 struct Outputs {
   std::vector<Eigen::VectorXd> qdot, qdd;
@@ -55,26 +42,13 @@ struct Outputs {
 /// tick; `initial` (q0, qdot0, qdd0 per joint as columns) sets the initial motion if not empty.
 Outputs RunEstimator(const Eigen::MatrixXd& samples, double dt, double measurement_std, double jerk_psd,
                      const Eigen::MatrixXd& initial = {}) {
-  DiagramBuilder builder;
-  auto& source = builder.Add<ScriptedPositions>("source", samples);
-  auto& estimator = builder.Add<KalmanAccelerationEstimator>("estimator", static_cast<int>(samples.rows()), dt,
-                                                             measurement_std, jerk_psd);
-  builder.Connect(source.output("q"), estimator.input("q"));
-  const Diagram diagram = builder.Build();
-  Simulator simulator(diagram);
-  if (initial.size() > 0) {
-    estimator.SetInitialMotion(simulator.context(), initial.col(0), initial.col(1), initial.col(2));
-  }
   Outputs run;
-  run.qdot.reserve(samples.cols());
-  run.qdd.reserve(samples.cols());
-  simulator.AddMonitor([&](const Context& c) {
-    run.qdot.push_back(c.output(estimator.output("qdot")));
-    run.qdd.push_back(c.output(estimator.output("qdd_actual")));
-  });
-  simulator.Initialize();
-  for (Eigen::Index k = 1; k < samples.cols(); ++k) simulator.Step();
-  run.rejected = estimator.RejectedSamples(simulator.context());
+  testing::EstimatorOutputs outputs = testing::RunMotionEstimator<KalmanAccelerationEstimator>(
+      samples, initial,
+      [&run](const KalmanAccelerationEstimator& e, const Context& c) { run.rejected = e.RejectedSamples(c); }, dt,
+      measurement_std, jerk_psd);
+  run.qdot = std::move(outputs.qdot);
+  run.qdd = std::move(outputs.qdd);
   return run;
 }
 
@@ -340,7 +314,7 @@ TEST(KalmanAccelerationEstimatorTest, PortsAreThoseOfTheFiniteDifferenceEstimato
 
 TEST(KalmanAccelerationEstimatorTest, SetInitialMotionChecksItsVectors) {
   DiagramBuilder builder;
-  auto& source = builder.Add<ScriptedPositions>("source", Eigen::MatrixXd::Zero(2, 1));
+  auto& source = builder.Add<testing::ScriptedPositions>("source", Eigen::MatrixXd::Zero(2, 1));
   auto& estimator = builder.Add<KalmanAccelerationEstimator>("estimator", 2, kDt, 1e-4, 1e2);
   builder.Connect(source.output("q"), estimator.input("q"));
   const Diagram diagram = builder.Build();
@@ -378,7 +352,7 @@ TEST(KalmanAccelerationEstimatorTest, TicksAllocateNothing) {
   Eigen::MatrixXd samples = motion.Samples(kTicks + 1, kDt);
   for (int k = 5; k < kTicks; k += 17) samples(1, k) = kNaN;  // the skipping path too
   DiagramBuilder builder;
-  auto& source = builder.Add<ScriptedPositions>("source", samples);
+  auto& source = builder.Add<testing::ScriptedPositions>("source", samples);
   auto& estimator = builder.Add<KalmanAccelerationEstimator>("estimator", 2, kDt, 1e-5, 1e2);
   builder.Connect(source.output("q"), estimator.input("q"));
   const Diagram diagram = builder.Build();

@@ -21,25 +21,12 @@
 #include "blocks/framework/simulator.h"
 #include "tests/allocation_counter.h"
 #include "tests/error_message_assertions.h"
+#include "tests/motion_estimator_run.h"
 
 namespace idlearn {
 namespace {
 
 constexpr double kDt = 0.01;
-
-/// Outputs "q" = column `tick` of a table (joints x ticks), reading no input.
-class ScriptedPositions final : public Block {
- public:
-  explicit ScriptedPositions(Eigen::MatrixXd columns) : columns_(std::move(columns)) {
-    DeclareOutputPort(
-        "q", static_cast<int>(columns_.rows()),
-        [this](const BlockContext& c, VectorView out) { out = columns_.col(static_cast<Eigen::Index>(c.tick())); },
-        DependsOn::Nothing());
-  }
-
- private:
-  Eigen::MatrixXd columns_;
-};
 
 /// Per joint j: q_j(t) = sum_i c(j, i) t^i, i = 0..3.
 struct Cubic {
@@ -57,32 +44,12 @@ struct Cubic {
   }
 };
 
-struct Outputs {
-  std::vector<Eigen::VectorXd> qdot, qdd;
-};
+using Outputs = testing::EstimatorOutputs;
 
 /// Feeds `samples` (joints x ticks) through a SavitzkyGolayEstimator(m, p) and records its outputs at
 /// every tick; `initial` (q0, qdot0, qdd0 per joint as columns) sets the initial motion if not empty.
 Outputs RunEstimator(const Eigen::MatrixXd& samples, double dt, int m, int p, const Eigen::MatrixXd& initial = {}) {
-  DiagramBuilder builder;
-  auto& source = builder.Add<ScriptedPositions>("source", samples);
-  auto& estimator = builder.Add<SavitzkyGolayEstimator>("estimator", static_cast<int>(samples.rows()), dt, m, p);
-  builder.Connect(source.output("q"), estimator.input("q"));
-  const Diagram diagram = builder.Build();
-  Simulator simulator(diagram);
-  if (initial.size() > 0) {
-    estimator.SetInitialMotion(simulator.context(), initial.col(0), initial.col(1), initial.col(2));
-  }
-  Outputs run;
-  run.qdot.reserve(samples.cols());
-  run.qdd.reserve(samples.cols());
-  simulator.AddMonitor([&](const Context& c) {
-    run.qdot.push_back(c.output(estimator.output("qdot")));
-    run.qdd.push_back(c.output(estimator.output("qdd_actual")));
-  });
-  simulator.Initialize();
-  for (Eigen::Index k = 1; k < samples.cols(); ++k) simulator.Step();
-  return run;
+  return testing::RunMotionEstimator<SavitzkyGolayEstimator>(samples, initial, {}, dt, m, p);
 }
 
 Cubic ThreeJointCubic() {
@@ -165,7 +132,7 @@ TEST(SavitzkyGolayEstimatorTest, WindowThreeOrderTwoIsTheFiniteDifferenceEstimat
   Eigen::MatrixXd samples(2, kTicks);
   for (int k = 0; k < kTicks; ++k) samples.col(k) << std::sin(3.0 * k * kDt) + noise(generator), 0.5 - k * kDt;
   DiagramBuilder builder;
-  auto& source = builder.Add<ScriptedPositions>("source", samples);
+  auto& source = builder.Add<testing::ScriptedPositions>("source", samples);
   auto& sg = builder.Add<SavitzkyGolayEstimator>("sg", 2, kDt, 3, 2);
   auto& fd = builder.Add<FiniteDifferenceEstimator>("fd", 2, kDt);
   builder.Connect(source.output("q"), sg.input("q"));
@@ -337,7 +304,7 @@ TEST(SavitzkyGolayEstimatorTest, WhiteNoiseGivesTheStdOfTheNoiseGain) {
 TEST(SavitzkyGolayEstimatorTest, SetInitialMotionFillsTheHistoryAlongConstantAcceleration) {
   const int m = 6;
   DiagramBuilder builder;
-  auto& source = builder.Add<ScriptedPositions>("source", Eigen::MatrixXd::Zero(2, 1));
+  auto& source = builder.Add<testing::ScriptedPositions>("source", Eigen::MatrixXd::Zero(2, 1));
   auto& estimator = builder.Add<SavitzkyGolayEstimator>("estimator", 2, kDt, m, 2);
   builder.Connect(source.output("q"), estimator.input("q"));
   const Diagram diagram = builder.Build();
@@ -402,7 +369,7 @@ TEST(SavitzkyGolayEstimatorTest, TicksAllocateNothing) {
   constexpr int kTicks = 400;
   const Cubic p = ThreeJointCubic();
   DiagramBuilder builder;
-  auto& source = builder.Add<ScriptedPositions>("source", p.Samples(kTicks + 1, kDt));
+  auto& source = builder.Add<testing::ScriptedPositions>("source", p.Samples(kTicks + 1, kDt));
   auto& estimator = builder.Add<SavitzkyGolayEstimator>("estimator", 3, kDt, 50, 3);
   builder.Connect(source.output("q"), estimator.input("q"));
   const Diagram diagram = builder.Build();
