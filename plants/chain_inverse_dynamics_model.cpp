@@ -104,15 +104,6 @@ void ChainInverseDynamicsModel::CalcTorque(const Eigen::Ref<const Eigen::VectorX
   }
 }
 
-Eigen::VectorXd ChainInverseDynamicsModel::CalcTorque(const Eigen::Ref<const Eigen::VectorXd>& q,
-                                                      const Eigen::Ref<const Eigen::VectorXd>& qdot,
-                                                      const Eigen::Ref<const Eigen::VectorXd>& qdd) const {
-  const std::unique_ptr<BlockWorkspace> workspace = MakeWorkspace();
-  Eigen::VectorXd tau(num_joints());
-  CalcTorque(q, qdot, qdd, tau, workspace.get());
-  return tau;
-}
-
 Eigen::MatrixXd ChainInverseDynamicsModel::CalcMassMatrix(const Eigen::Ref<const Eigen::VectorXd>& q) const {
   CheckSize("CalcMassMatrix", "q", q.size());
   const int n = num_joints();

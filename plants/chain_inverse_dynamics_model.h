@@ -24,6 +24,8 @@ class ChainInverseDynamicsModel final : public InverseDynamicsModel {
   explicit ChainInverseDynamicsModel(const RigidBodyChain& chain);
   ~ChainInverseDynamicsModel() override;
 
+  using InverseDynamicsModel::CalcTorque;  // the allocating overload for tools and tests
+
   int num_joints() const override { return chain_.num_joints(); }
   const RigidBodyChain& chain() const { return chain_; }
 
@@ -45,10 +47,6 @@ class ChainInverseDynamicsModel final : public InverseDynamicsModel {
   /// The torque that holds the arm still at q against gravity (= h(q, 0) = CalcTorque(q, 0, 0)), N m / N.
   /// Allocates. Throws std::invalid_argument if q.size() != n.
   Eigen::VectorXd CalcGravityTorque(const Eigen::Ref<const Eigen::VectorXd>& q) const;
-  /// CalcTorque in a temporary workspace (allocates; for tools and tests). Throws std::invalid_argument
-  /// on a size mismatch.
-  Eigen::VectorXd CalcTorque(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot,
-                             const Eigen::Ref<const Eigen::VectorXd>& qdd) const;
 
  private:
   void CheckSize(const char* method, const char* what, Eigen::Index size) const;

@@ -9,13 +9,9 @@
 
 #include "plants/simbody_model.h"
 #include "solvers/rigid_body_chain.h"
+#include "solvers/rigid_body_chain_check.h"
 
 namespace idlearn {
-
-/// Throws std::invalid_argument, prefixed by `who` and naming the joint, unless `chain` has >= 1 joint,
-/// finite origins, orthonormal rotations (tolerance 1e-9), unit axes (|norm - 1| <= 1e-6), link masses
-/// > 0, symmetric positive definite COM inertias, and a finite gravity vector.
-void CheckRigidBodyChain(const RigidBodyChain& chain, const char* who);
 
 /// A fresh Simbody model of `chain` (not yet prepared): ground = the base frame; per joint a Pin
 /// (revolute) or Slider (prismatic) mobilizer whose axis is the joint axis, at the joint origin in the

@@ -1,5 +1,6 @@
 # Layer 1: pure numerics (integrators over SUNDIALS, GP regression, hyperparameter updates, statistics,
-# rigid-body regressor and its Ceres parameter fit; Ceres appears in .cpp files only).
+# recursive Newton-Euler dynamics, the rigid-body regressor and its Ceres parameter fit; Ceres appears in .cpp
+# files only).
 idlearn_library(solvers solvers)
 target_link_libraries(idlearn_solvers PUBLIC Eigen3::Eigen
   PRIVATE SUNDIALS::arkode_static SUNDIALS::cvode_static SUNDIALS::nvecserial_static

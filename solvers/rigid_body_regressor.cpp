@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "solvers/newton_euler.h"
+
 namespace idlearn {
 namespace {
 
@@ -22,69 +24,6 @@ Eigen::Matrix<double, 3, 6> InertiaProductMatrix(const Eigen::Vector3d& w) {
       0.0, w.x(), 0.0, w.y(), w.z(), 0.0,   //
       0.0, 0.0, w.x(), 0.0, w.y(), w.z();
   return l;
-}
-
-/// Pose and motion of one link, all vectors in the link's own frame.
-struct LinkMotion {
-  Eigen::Matrix3d rotation_in_parent;    ///< the link frame's axes in parent coordinates
-  Eigen::Vector3d origin_in_parent;      ///< the link frame's origin in parent coordinates [m]
-  Eigen::Vector3d angular_velocity;      ///< [rad/s]
-  Eigen::Vector3d angular_acceleration;  ///< [rad/s^2]
-  Eigen::Vector3d origin_acceleration;   ///< classical acceleration of the origin minus gravity [m/s^2]
-  Eigen::Vector3d axis;                  ///< the joint axis in link coordinates
-  bool revolute = true;
-};
-
-void CheckStateSizes(const RigidBodyChain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
-                     const Eigen::Ref<const Eigen::VectorXd>& qdot, const Eigen::Ref<const Eigen::VectorXd>& qdd,
-                     const char* caller) {
-  const Eigen::Index n = chain.num_joints();
-  if (q.size() != n || qdot.size() != n || qdd.size() != n) {
-    throw std::invalid_argument(std::string(caller) + ": q, qdot, qdd must have one entry per joint (" +
-                                std::to_string(n) + "), got " + std::to_string(q.size()) + ", " +
-                                std::to_string(qdot.size()) + ", " + std::to_string(qdd.size()));
-  }
-}
-
-/// Forward pass of Newton-Euler: every link's pose relative to its parent, velocity and acceleration. Gravity
-/// enters as an upward acceleration -g of the base, so the link accelerations already carry it.
-std::vector<LinkMotion> PropagateMotion(const RigidBodyChain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
-                                        const Eigen::Ref<const Eigen::VectorXd>& qdot,
-                                        const Eigen::Ref<const Eigen::VectorXd>& qdd) {
-  std::vector<LinkMotion> motion(chain.joints.size());
-  Eigen::Vector3d parent_angular_velocity = Eigen::Vector3d::Zero();
-  Eigen::Vector3d parent_angular_acceleration = Eigen::Vector3d::Zero();
-  Eigen::Vector3d parent_origin_acceleration = -chain.gravity_m_per_s2;
-  for (int i = 0; i < chain.num_joints(); ++i) {
-    const ChainJoint& joint = chain.joints[i];
-    LinkMotion& link = motion[i];
-    link.axis = joint.axis;
-    link.revolute = joint.type == ChainJointType::kRevolute;
-    if (link.revolute) {
-      link.rotation_in_parent = joint.rotation * Eigen::AngleAxisd(q(i), joint.axis).toRotationMatrix();
-      link.origin_in_parent = joint.origin_m;
-    } else {
-      link.rotation_in_parent = joint.rotation;
-      link.origin_in_parent = joint.origin_m + joint.rotation * (joint.axis * q(i));
-    }
-    const Eigen::Matrix3d to_link = link.rotation_in_parent.transpose();
-    const Eigen::Vector3d& p = link.origin_in_parent;
-    const Eigen::Vector3d carried_angular_velocity = to_link * parent_angular_velocity;
-    link.angular_velocity = carried_angular_velocity;
-    link.angular_acceleration = to_link * parent_angular_acceleration;
-    link.origin_acceleration = to_link * (parent_origin_acceleration + parent_angular_acceleration.cross(p) +
-                                          parent_angular_velocity.cross(parent_angular_velocity.cross(p)));
-    if (link.revolute) {
-      link.angular_velocity += link.axis * qdot(i);
-      link.angular_acceleration += link.axis * qdd(i) + carried_angular_velocity.cross(link.axis * qdot(i));
-    } else {
-      link.origin_acceleration += 2.0 * carried_angular_velocity.cross(link.axis * qdot(i)) + link.axis * qdd(i);
-    }
-    parent_angular_velocity = link.angular_velocity;
-    parent_angular_acceleration = link.angular_acceleration;
-    parent_origin_acceleration = link.origin_acceleration;
-  }
-  return motion;
 }
 
 }  // namespace
@@ -187,7 +126,8 @@ bool IsPhysicallyConsistent(const LinkInertia& link) {
 void CalcRegressor(const RigidBodyChain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
                    const Eigen::Ref<const Eigen::VectorXd>& qdot, const Eigen::Ref<const Eigen::VectorXd>& qdd,
                    Eigen::Ref<Eigen::MatrixXd> regressor) {
-  CheckStateSizes(chain, q, qdot, qdd, "CalcRegressor");
+  std::vector<LinkMotion> motion;
+  PropagateLinkMotion(chain, q, qdot, qdd, motion, "CalcRegressor");
   const int n = chain.num_joints();
   if (regressor.rows() != n || regressor.cols() != kInertialParametersPerLink * n) {
     throw std::invalid_argument("CalcRegressor: the regressor must be " + std::to_string(n) + " x " +
@@ -195,7 +135,6 @@ void CalcRegressor(const RigidBodyChain& chain, const Eigen::Ref<const Eigen::Ve
                                 std::to_string(regressor.rows()) + " x " + std::to_string(regressor.cols()));
   }
   regressor.setZero();
-  const std::vector<LinkMotion> motion = PropagateMotion(chain, q, qdot, qdd);
   using BodyRegressor = Eigen::Matrix<double, 6, kInertialParametersPerLink>;  // rows: moment, force
   for (int i = 0; i < n; ++i) {
     const LinkMotion& link = motion[i];
@@ -235,34 +174,9 @@ Eigen::MatrixXd CalcRegressor(const RigidBodyChain& chain, const Eigen::Ref<cons
 Eigen::VectorXd CalcInverseDynamics(const RigidBodyChain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
                                     const Eigen::Ref<const Eigen::VectorXd>& qdot,
                                     const Eigen::Ref<const Eigen::VectorXd>& qdd) {
-  CheckStateSizes(chain, q, qdot, qdd, "CalcInverseDynamics");
-  const int n = chain.num_joints();
-  const std::vector<LinkMotion> motion = PropagateMotion(chain, q, qdot, qdd);
-  Eigen::VectorXd tau(n);
-  // Backward pass: the wrench (force, moment about the link origin) that link i's parent exerts on link i.
-  Eigen::Vector3d child_force = Eigen::Vector3d::Zero();   // in the child's frame
-  Eigen::Vector3d child_moment = Eigen::Vector3d::Zero();  // about the child's origin, child's frame
-  for (int i = n - 1; i >= 0; --i) {
-    const LinkMotion& link = motion[i];
-    const LinkInertia& inertia = chain.joints[i].link;
-    const Eigen::Vector3d& w = link.angular_velocity;
-    const Eigen::Vector3d& alpha = link.angular_acceleration;
-    const Eigen::Vector3d& c = inertia.com_m;
-    const Eigen::Vector3d com_acceleration = link.origin_acceleration + alpha.cross(c) + w.cross(w.cross(c));
-    const Eigen::Vector3d newton_force = inertia.mass_kg * com_acceleration;
-    const Eigen::Vector3d euler_moment = inertia.inertia_com * alpha + w.cross(inertia.inertia_com * w);
-    Eigen::Vector3d force = newton_force;
-    Eigen::Vector3d moment = euler_moment + c.cross(newton_force);
-    if (i + 1 < n) {
-      const LinkMotion& child = motion[i + 1];
-      const Eigen::Vector3d child_force_here = child.rotation_in_parent * child_force;
-      force += child_force_here;
-      moment += child.rotation_in_parent * child_moment + child.origin_in_parent.cross(child_force_here);
-    }
-    tau(i) = link.revolute ? link.axis.dot(moment) : link.axis.dot(force);
-    child_force = force;
-    child_moment = moment;
-  }
+  std::vector<LinkMotion> motion;
+  Eigen::VectorXd tau(chain.num_joints());
+  CalcNewtonEulerTorque(chain, q, qdot, qdd, motion, tau, "CalcInverseDynamics");
   return tau;
 }
 

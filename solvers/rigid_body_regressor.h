@@ -2,7 +2,8 @@
 /// @file
 /// Inverse dynamics of a fixed-base RigidBodyChain in the regressor form tau = Y(q, qdot, qdd) pi, where pi
 /// stacks the standard inertial parameters of every link, and the same inverse dynamics computed by recursive
-/// Newton-Euler directly from the LinkInertia values (a second method, and the cheaper one for one torque).
+/// Newton-Euler directly from the LinkInertia values (solvers/newton_euler.h: a second method, and the cheaper
+/// one for one torque).
 /// Pure Eigen; no framework types.
 ///
 /// Conventions used throughout:

@@ -19,6 +19,7 @@
 #include "tests/allocation_counter.h"
 #include "tests/chain_kinematics_reference.h"
 #include "tests/error_message_assertions.h"
+#include "tests/gravity_torque_check.h"
 #include "tests/rigid_body_test_chains.h"
 
 namespace idlearn {
@@ -65,16 +66,7 @@ TEST(ChainInverseDynamicsModelTest, GravityTorqueIsTheGradientOfThePotentialEner
   std::mt19937 rng(3);
   for (int trial = 0; trial < 3; ++trial) {
     const Eigen::VectorXd q = Uniform(rng, -2.5, 2.5);
-    const Eigen::VectorXd gravity = model.CalcGravityTorque(q);
-    constexpr double kStep = 1e-6;
-    for (int i = 0; i < 7; ++i) {
-      Eigen::VectorXd plus = q, minus = q;
-      plus[i] += kStep;
-      minus[i] -= kStep;
-      const double dV =
-          (testing::CalcPotentialEnergy(chain, plus) - testing::CalcPotentialEnergy(chain, minus)) / (2.0 * kStep);
-      EXPECT_NEAR(gravity[i], dV, 1e-7) << "joint " << i + 1;
-    }
+    testing::ExpectGravityTorqueIsThePotentialGradient(chain, q, model.CalcGravityTorque(q));
   }
   // Joint 1 (vertical axis) never carries weight.
   EXPECT_NEAR(model.CalcGravityTorque(Uniform(rng, -1, 1))[0], 0.0, 1e-12);

@@ -13,6 +13,8 @@ class DiagonalInertiaModel final : public InverseDynamicsModel {
  public:
   /// `inertia` [kg or kg m^2], every entry finite and > 0 (throws std::invalid_argument otherwise).
   explicit DiagonalInertiaModel(const Eigen::VectorXd& inertia);
+  using InverseDynamicsModel::CalcTorque;  // the allocating overload for tools and tests
+
   int num_joints() const override { return static_cast<int>(inertia_.size()); }
   void CalcTorque(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot,
                   const Eigen::Ref<const Eigen::VectorXd>& qdd, Eigen::Ref<Eigen::VectorXd> tau,

@@ -21,6 +21,10 @@ class InverseDynamicsModel {
   virtual void CalcTorque(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot,
                           const Eigen::Ref<const Eigen::VectorXd>& qdd, Eigen::Ref<Eigen::VectorXd> tau,
                           BlockWorkspace* workspace) const = 0;
+  /// The 5-argument CalcTorque in a temporary workspace from MakeWorkspace(): allocates (tools and tests).
+  /// Derived classes bring it into scope with `using InverseDynamicsModel::CalcTorque;`.
+  Eigen::VectorXd CalcTorque(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot,
+                             const Eigen::Ref<const Eigen::VectorXd>& qdd) const;
 };
 
 }  // namespace idlearn

@@ -12,6 +12,7 @@
 #include "diagrams/controller_variant.h"
 #include "diagrams/divergence_bounds.h"
 #include "diagrams/kuka/kuka_disturbances.h"
+#include "diagrams/kuka/kuka_model_dynamics.h"
 #include "diagrams/motion_estimator_choice.h"
 #include "diagrams/offset_step.h"
 #include "solvers/ode_integrator.h"
@@ -58,6 +59,8 @@ struct KukaConfig {
   /// the fitted baseline the provided scenarios use; "kuka_lwr4") or a URDF file of a 7-joint chain, e.g. the
   /// fitted_model.urdf of `idlearn fit-rbd`; empty = KukaLwr4Chain(). The true arm is always KukaLwr4Chain().
   std::string model_urdf;
+  /// How the controller's model is computed (`model.dynamics`): the same rigid-body dynamics either way.
+  ModelDynamics model_dynamics = ModelDynamics::kNewtonEuler;
 
   bool log_csv = false;  ///< stream the per-tick log to DIR/runNNNN_*.csv as the run goes
 

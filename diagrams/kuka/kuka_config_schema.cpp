@@ -74,7 +74,13 @@ ConfigSchema<KukaConfig> MakeKukaConfigSchema() {
       .Text("model.urdf",
             "the controller's rigid-body model: kuka_lwr4_fitted (the fitted baseline), kuka_lwr4 (the true arm's "
             "rigid body) or a URDF file of 7 joints (e.g. a fitted_model.urdf); '' = kuka_lwr4",
-            [](C& c) -> std::string& { return c.model_urdf; });
+            [](C& c) -> std::string& { return c.model_urdf; })
+      .Choice(
+          "model.dynamics", "newton_euler, simbody",
+          "how the controller's model computes its torques: recursive Newton-Euler (fast) or Simbody (the same "
+          "dynamics to rounding)",
+          [](C& c, const std::string& v) { c.model_dynamics = ParseModelDynamics(v); },
+          [](const C& c) { return ModelDynamicsName(c.model_dynamics); });
   AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
   AddMotionEstimatorKeys<C>(
       s, [](C& c) -> MotionEstimatorChoice& { return c.estimator; }, [](const C& c) { return c.control_period_sec; });

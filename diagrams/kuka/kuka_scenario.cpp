@@ -20,7 +20,6 @@
 #include "diagrams/motion_estimator_choice.h"
 #include "diagrams/rejected_sample_ticks.h"
 #include "diagrams/run_status.h"
-#include "plants/chain_inverse_dynamics_model.h"
 #include "plants/kuka_lwr4_model.h"
 #include "plants/provided_robots.h"
 #include "solvers/means_by_tenth.h"
@@ -59,7 +58,8 @@ KukaScenario::KukaScenario(const KukaConfig& config) : config_(config) {
   const double dt = config.control_period_sec;
   const int n = kKukaJoints;
   const RigidBodyChain chain = KukaLwr4Chain();  // the true arm
-  auto model = std::make_shared<ChainInverseDynamicsModel>(ModelChain(config, chain));
+  const std::shared_ptr<const InverseDynamicsModel> model =
+      MakeControllerModel(config.model_dynamics, ModelChain(config, chain));
 
   KukaPolicySettings settings;
   settings.period_sec = dt;
