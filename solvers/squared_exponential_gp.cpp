@@ -59,6 +59,11 @@ bool FactorIsWellConditioned(const Eigen::Ref<const Eigen::MatrixXd>& factor) {
   return smallest >= kMinFactorDiagonalRatio * largest;
 }
 
+/// log p(y | X, theta) = -y^T alpha / 2 - sum_i log L_ii - n log(2 pi) / 2 from y^T alpha and the factor L.
+double LogLikelihoodFromFactor(double data_fit, const Eigen::Ref<const Eigen::MatrixXd>& factor) {
+  return -0.5 * data_fit - factor.diagonal().array().log().sum() - 0.5 * static_cast<double>(factor.rows()) * kLogTwoPi;
+}
+
 std::string Dimensions(Eigen::Index rows, Eigen::Index cols) {
   return std::to_string(rows) + " x " + std::to_string(cols);
 }
@@ -75,7 +80,6 @@ SquaredExponentialGp::SquaredExponentialGp(int capacity) : capacity_(capacity) {
     slot.distances = Eigen::MatrixXd::Zero(capacity, capacity);
     slot.exp_scale = std::numeric_limits<double>::quiet_NaN();
     slot.alpha = Eigen::VectorXd::Zero(capacity);
-    slot.log_marginal_likelihood = -std::numeric_limits<double>::infinity();
   }
   inverse_ = Eigen::MatrixXd::Zero(capacity, capacity);
   scratch_ = Eigen::VectorXd::Zero(capacity);
@@ -204,7 +208,6 @@ bool SquaredExponentialGp::Fit(const Eigen::Ref<const Eigen::MatrixXd>& squared_
       (slot.size > 0 && slot.jitter == 0.0 && SameHyperparameters(slot.theta, theta)) ? slot.size : 0;
   slot.theta = theta;
   slot.size = 0;
-  slot.log_marginal_likelihood = -std::numeric_limits<double>::infinity();
   if (!targets.allFinite()) return false;
 
   auto factor = slot.factor.topLeftCorner(n, n);
@@ -295,18 +298,18 @@ bool SquaredExponentialGp::UpdateFactorForChangedPoint(Eigen::Index n, Eigen::In
     const double downdated = std::sqrt(downdated_squared);
     const double cos_downdate = downdated / updated, sin_downdate = d(k) / updated;
     factor(c, c) = downdated;
-    double* column = factor.col(c).data();
-    double* wk = w.data();
-    double* dk = d.data();
     const double inverse_cos_update = 1.0 / cos_update, inverse_cos_downdate = 1.0 / cos_downdate;
-    for (Eigen::Index i = k + 1; i < below; ++i) {
-      const Eigen::Index r = s + 1 + i;
-      const double after_update = (column[r] + sin_update * wk[i]) * inverse_cos_update;
-      wk[i] = cos_update * wk[i] - sin_update * after_update;
-      const double after_downdate = (after_update - sin_downdate * dk[i]) * inverse_cos_downdate;
-      dk[i] = cos_downdate * dk[i] - sin_downdate * after_downdate;
-      column[r] = after_downdate;
-    }
+    // Per entry i below the diagonal: u = (L_i + s_u w_i) / c_u, w_i = c_u w_i - s_u u, L_i = (u - s_d d_i) / c_d,
+    // d_i = c_d d_i - s_d L_i; as whole-segment expressions, which Eigen vectorises (the same operations
+    // entry by entry, so the same bits as the scalar loop).
+    const Eigen::Index rest = below - k - 1;
+    auto column = factor.col(c).segment(c + 1, rest).array();
+    auto wk = w.segment(k + 1, rest).array();
+    auto dk = d.segment(k + 1, rest).array();
+    column = (column + sin_update * wk) * inverse_cos_update;
+    wk = cos_update * wk - sin_update * column;
+    column = (column - sin_downdate * dk) * inverse_cos_downdate;
+    dk = cos_downdate * dk - sin_downdate * column;
   }
   return true;
 }
@@ -331,11 +334,13 @@ bool SquaredExponentialGp::FitChangedPoint(const Eigen::Ref<const Eigen::MatrixX
   // Row and column `changed_point` of D and of the kernel's exponentials.
   const Eigen::Index s = changed_point;
   const double scale = slot.exp_scale;
+  auto row_exps = scratch_.head(s);  // the strided row gathered, for the vectorised exponential
   for (Eigen::Index c = 0; c < s; ++c) {
     slot.distances(s, c) = squared_distances(s, c);
-    slot.kernel_exp(s, c) = scale * squared_distances(s, c);
+    row_exps(c) = scale * squared_distances(s, c);
   }
-  for (Eigen::Index c = 0; c < s; ++c) slot.kernel_exp(s, c) = KernelExp(slot.kernel_exp(s, c));  // strided row
+  KernelExp(row_exps.data(), row_exps.data(), static_cast<int>(s));
+  for (Eigen::Index c = 0; c < s; ++c) slot.kernel_exp(s, c) = row_exps(c);
   double* exps = slot.kernel_exp.col(s).data();
   for (Eigen::Index i = s; i < n; ++i) {
     slot.distances(i, s) = squared_distances(i, s);
@@ -344,7 +349,6 @@ bool SquaredExponentialGp::FitChangedPoint(const Eigen::Ref<const Eigen::MatrixX
   KernelExp(exps + s, exps + s, static_cast<int>(n - s));
   slot.exp_size = static_cast<int>(n);
   slot.size = 0;
-  slot.log_marginal_likelihood = -std::numeric_limits<double>::infinity();
 
   if (!UpdateFactorForChangedPoint(n, s, slot) || !FactorIsWellConditioned(slot.factor.topLeftCorner(n, n))) {
     // A full factorisation (with jitter if needed, by the same rule as a fresh fit); the exponentials are
@@ -365,13 +369,11 @@ bool SquaredExponentialGp::FinishFit(const Eigen::Ref<const Eigen::VectorXd>& ta
   lower.solveInPlace(alpha);
   lower.transpose().solveInPlace(alpha);
   const double data_fit = targets.dot(alpha);
-  const double log_determinant_half = factor.diagonal().array().log().sum();
-  const double log_likelihood = -0.5 * data_fit - log_determinant_half - 0.5 * static_cast<double>(n) * kLogTwoPi;
-  if (!std::isfinite(log_likelihood)) return false;
+  // The log likelihood is finite exactly when y^T alpha is: the factor's diagonal is positive and finite.
+  if (!std::isfinite(data_fit)) return false;
 
   slot.jitter = jitter;
   slot.data_fit = data_fit;
-  slot.log_marginal_likelihood = log_likelihood;
   slot.size = static_cast<int>(n);
   return true;
 }
@@ -389,7 +391,7 @@ double SquaredExponentialGp::LogLikelihoodWithJitter(const FitSlot& slot,
     throw std::invalid_argument(std::string("SquaredExponentialGp::") + caller +
                                 ": jitter must be finite and >= 0, got " + std::to_string(jitter));
   }
-  if (jitter == slot.jitter) return slot.log_marginal_likelihood;
+  if (jitter == slot.jitter) return LogLikelihoodFromFactor(slot.data_fit, slot.factor.topLeftCorner(n, n));
   // The fit's kernel (its exponentials are current) with the other jitter, factorised in scratch.
   FormKernel(n, jitter, 0, slot, inverse_);
   auto factor = inverse_.topLeftCorner(n, n);
@@ -399,8 +401,7 @@ double SquaredExponentialGp::LogLikelihoodWithJitter(const FitSlot& slot,
   const auto lower = factor.triangularView<Eigen::Lower>();
   lower.solveInPlace(alpha);
   lower.transpose().solveInPlace(alpha);
-  const double log_likelihood =
-      -0.5 * targets.dot(alpha) - factor.diagonal().array().log().sum() - 0.5 * static_cast<double>(n) * kLogTwoPi;
+  const double log_likelihood = LogLikelihoodFromFactor(targets.dot(alpha), factor);
   return std::isfinite(log_likelihood) ? log_likelihood : -std::numeric_limits<double>::infinity();
 }
 
@@ -493,8 +494,16 @@ double SquaredExponentialGp::PredictMean(const Eigen::Ref<const Eigen::VectorXd>
                                          const GpHyperparameters& theta) {
   const double signal_variance = theta.signal_std * theta.signal_std;
   const double scale = -0.5 / (theta.length_scale * theta.length_scale);
+  // The exponentials in chunks on the stack (vectorised, the same bits as one at a time), summed in order.
+  constexpr Eigen::Index kChunk = 16;
+  double exps[kChunk];
   double sum = 0.0;
-  for (Eigen::Index i = 0; i < alpha.size(); ++i) sum += KernelExp(scale * squared_distances_to_query(i)) * alpha(i);
+  for (Eigen::Index first = 0; first < alpha.size(); first += kChunk) {
+    const Eigen::Index count = std::min(kChunk, alpha.size() - first);
+    for (Eigen::Index i = 0; i < count; ++i) exps[i] = scale * squared_distances_to_query(first + i);
+    KernelExp(exps, exps, static_cast<int>(count));
+    for (Eigen::Index i = 0; i < count; ++i) sum += exps[i] * alpha(first + i);
+  }
   return signal_variance * sum;
 }
 
@@ -513,6 +522,12 @@ double SquaredExponentialGp::PredictiveVariance(const Eigen::Ref<const Eigen::Ve
   slot.factor.topLeftCorner(n, n).triangularView<Eigen::Lower>().solveInPlace(v);
   const double variance = signal_variance - v.squaredNorm();
   return variance > 0.0 ? variance : 0.0;
+}
+
+double SquaredExponentialGp::log_marginal_likelihood() const {
+  const FitSlot& slot = Current();
+  if (slot.size == 0) return -std::numeric_limits<double>::infinity();
+  return LogLikelihoodFromFactor(slot.data_fit, slot.factor.topLeftCorner(slot.size, slot.size));
 }
 
 void SquaredExponentialGp::SaveCheckpoint() { checkpoint_ = current_; }

@@ -116,8 +116,10 @@ class SquaredExponentialGp {
   /// True if a checkpoint is saved.
   bool has_checkpoint() const { return checkpoint_ >= 0; }
 
-  /// log p(y | X, theta) of the current fit (nats); -infinity if size() == 0.
-  double log_marginal_likelihood() const { return Current().log_marginal_likelihood; }
+  /// log p(y | X, theta) of the current fit (nats); -infinity if size() == 0. Evaluated from the factor on
+  /// each call (size() logarithms), so that fits whose likelihood nobody reads (the amortised mode's
+  /// updates between hyperparameter steps) do not pay for it.
+  double log_marginal_likelihood() const;
   /// alpha = K^-1 y of the current fit (size()).
   Eigen::Ref<const Eigen::VectorXd> alpha() const { return Current().alpha.head(Current().size); }
   /// Lower Cholesky factor L of K (+ jitter) of the current fit, size() x size() (upper part unspecified).
@@ -151,7 +153,6 @@ class SquaredExponentialGp {
     Eigen::VectorXd alpha;       ///< K^-1 y.
     GpHyperparameters theta{1.0, 1.0, 1.0};
     int size = 0;
-    double log_marginal_likelihood = 0.0;
     double data_fit = 0.0;                ///< y^T alpha.
     double jitter = 0.0;                  ///< Jitter added to the diagonal.
     int updates_since_factorisation = 0;  ///< O(n^2) factor updates since the last full factorisation.
