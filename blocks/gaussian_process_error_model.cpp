@@ -119,6 +119,10 @@ GaussianProcessErrorModel::GaussianProcessErrorModel(std::shared_ptr<const Inver
   tau_ = DeclareInputPort("tau", j);
   if (params_.reads_sample_trusted) sample_trusted_ = DeclareInputPort("sample_trusted", 1);
   DeclareOutputPort("psi", j, &GaussianProcessErrorModel::CalcPrediction, DependsOn::Inputs({q_, qdot_, qdd_desired_}));
+  if (params_.computes_predictive_variance) {
+    DeclareOutputPort("predictive_variance_ratio", j, &GaussianProcessErrorModel::CalcVarianceRatio,
+                      DependsOn::Inputs({q_, qdot_, qdd_desired_}));
+  }
   window_inputs_ = DeclareDiscreteState("window_inputs", Eigen::VectorXd::Zero(input_dim_ * n));
   window_targets_ = DeclareDiscreteState("window_targets", Eigen::VectorXd::Zero(n * j));
   window_count_ = DeclareDiscreteState("window_count", Eigen::VectorXd::Zero(1));
@@ -176,6 +180,24 @@ void GaussianProcessErrorModel::Predict(const BlockContext& context, double* psi
 
 void GaussianProcessErrorModel::CalcPrediction(const BlockContext& context, VectorView psi) const {
   Predict(context, psi.data());
+}
+
+void GaussianProcessErrorModel::CalcVarianceRatio(const BlockContext& context, VectorView ratio) const {
+  auto& ws = context.workspace<GpWorkspace>();
+  const int count = static_cast<int>(context.discrete_state(window_count_)[0]);
+  ratio.setOnes();  // the prior
+  ws.query << context.input(q_), context.input(qdot_), context.input(qdd_desired_);
+  if (count < params_.min_points || !ws.query.allFinite()) return;
+  const Eigen::Map<const Eigen::MatrixXd> inputs(context.discrete_state(window_inputs_).data(), input_dim_,
+                                                 params_.window_size);
+  auto distances = ws.query_distances.head(count);
+  SquaredExponentialGp::ComputeSquaredDistancesToPoint(inputs.leftCols(count), ws.query, distances);
+  for (int k = 0; k < num_joints_; ++k) {
+    SquaredExponentialGp& gp = ws.gps[k];
+    if (gp.size() != count) continue;  // no fit of this window (a failed fit): the prior
+    const double prior = gp.hyperparameters().signal_std * gp.hyperparameters().signal_std;
+    ratio[k] = std::min(1.0, gp.PredictiveVariance(distances) / prior);
+  }
 }
 
 void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValues& next) const {

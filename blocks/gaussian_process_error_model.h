@@ -38,6 +38,13 @@ namespace idlearn {
 /// tick's q, qdot and tau are stored as usual for the next point, so the window is the same as if that
 /// point had never been presented.
 ///
+/// Predictive variance (Params::computes_predictive_variance, off by default): adds the output
+/// "predictive_variance_ratio" (J values in [0, 1], reading q, qdot and qdd_desired like "psi"): per joint,
+/// the latent posterior variance at this tick's query divided by the prior's, (sigma_f^2 - k_*^T K^-1 k_*) /
+/// sigma_f^2, from the fit the prediction uses (the last update's, kept in the Context's workspace); 1 (the
+/// prior) while fewer than min_points are in the window, after a failed fit or for a non-finite query.
+/// Costs one triangular solve (N^2) per joint and tick.
+///
 /// A point with a non-finite value is rejected and counted (RejectedSamples), never ingested; a kernel
 /// matrix that needs diagonal jitter (it does not factorise, or is numerically singular) is counted
 /// (JitterRecoveries), and so is a hyperparameter step whose likelihood comparison had to evaluate one
@@ -67,6 +74,8 @@ class GaussianProcessErrorModel final : public Block {
     int worker_threads = 1;
     /// Adds the input "sample_trusted" and learns only from ticks where it is > 0.5 (see the class comment).
     bool reads_sample_trusted = false;
+    /// Adds the output "predictive_variance_ratio" (see the class comment).
+    bool computes_predictive_variance = false;
   };
   static constexpr int kMaxHyperparameterPeriodTicks = 1000000;
 
@@ -95,6 +104,7 @@ class GaussianProcessErrorModel final : public Block {
 
  private:
   void CalcPrediction(const BlockContext& context, VectorView psi) const;
+  void CalcVarianceRatio(const BlockContext& context, VectorView ratio) const;
   void Update(const BlockContext& context, DiscreteValues& next) const;
   /// Writes this tick's smoothed prediction Psi[k] (state unchanged).
   void Predict(const BlockContext& context, double* psi) const;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "blocks/framework/context.h"
 
@@ -31,22 +32,24 @@ struct WeightedStepWorkspace final : BlockWorkspace {
 }  // namespace
 
 OffsetAdapter::OffsetAdapter(std::shared_ptr<const InverseDynamicsModel> step_model, double learning_rate,
-                             double smoothing, double period_sec, bool reads_sample_trusted)
+                             double smoothing, double period_sec, bool reads_sample_trusted, bool reads_learning_rate)
     : num_joints_(step_model ? step_model->num_joints() : 0),
       learning_rate_(learning_rate),
       smoothing_(smoothing),
       step_model_(std::move(step_model)),
-      reads_sample_trusted_(reads_sample_trusted) {
+      reads_sample_trusted_(reads_sample_trusted),
+      reads_learning_rate_(reads_learning_rate) {
   if (!step_model_) throw std::invalid_argument("OffsetAdapter: the step model must not be null");
   DeclarePortsAndState(period_sec);
 }
 
 OffsetAdapter::OffsetAdapter(int num_joints, double learning_rate, double smoothing, double period_sec,
-                             bool reads_sample_trusted)
+                             bool reads_sample_trusted, bool reads_learning_rate)
     : num_joints_(num_joints),
       learning_rate_(learning_rate),
       smoothing_(smoothing),
-      reads_sample_trusted_(reads_sample_trusted) {
+      reads_sample_trusted_(reads_sample_trusted),
+      reads_learning_rate_(reads_learning_rate) {
   DeclarePortsAndState(period_sec);
 }
 
@@ -63,9 +66,11 @@ void OffsetAdapter::DeclarePortsAndState(double period_sec) {
   qdd_desired_ = DeclareInputPort("qdd_desired", num_joints);
   qdd_actual_ = DeclareInputPort("qdd_actual", num_joints);
   if (reads_sample_trusted_) sample_trusted_ = DeclareInputPort("sample_trusted", 1);
-  DeclareOutputPort(
-      "w", num_joints, &OffsetAdapter::CalcOffset,
-      reads_sample_trusted_ ? DependsOn::Inputs({qdd_actual_, sample_trusted_}) : DependsOn::Inputs({qdd_actual_}));
+  if (reads_learning_rate_) scheduled_rate_ = DeclareInputPort("learning_rate", num_joints);
+  std::vector<InputPort> w_reads = {qdd_actual_};
+  if (reads_sample_trusted_) w_reads.push_back(sample_trusted_);
+  if (reads_learning_rate_) w_reads.push_back(scheduled_rate_);
+  DeclareOutputPort("w", num_joints, &OffsetAdapter::CalcOffset, DependsOn::Inputs(w_reads));
   raw_offset_ = DeclareDiscreteState("raw_offset", Eigen::VectorXd::Zero(num_joints));
   offset_ = DeclareDiscreteState("offset", Eigen::VectorXd::Zero(num_joints));
   previous_qdd_desired_ = DeclareDiscreteState("previous_qdd_desired", Eigen::VectorXd::Zero(num_joints));
@@ -95,6 +100,12 @@ OffsetAdapter::Outcome OffsetAdapter::Advance(const BlockContext& context, doubl
   const bool untrusted = has_previous && reads_sample_trusted_ && !(context.input(sample_trusted_)[0] > 0.5);
   const bool learn = has_previous && !untrusted;
   bool finite = !learn || (qdd_actual.allFinite() && qdd_desired.allFinite());
+  const double* scheduled = nullptr;  // the scheduled eta per joint, if any
+  if (reads_learning_rate_ && learn) {
+    const auto rate = context.input(scheduled_rate_);
+    finite = finite && rate.allFinite() && (rate.array() >= 0.0).all();
+    scheduled = rate.data();
+  }
   const double* step = nullptr;  // the weighted step M_hat e, if any
   if (step_model_ && learn && finite) {
     auto& ws = context.workspace<WeightedStepWorkspace>();
@@ -115,7 +126,8 @@ OffsetAdapter::Outcome OffsetAdapter::Advance(const BlockContext& context, doubl
     double r = raw_before[i];
     double w = applied_before[i];
     if (learn && finite) {
-      r += learning_rate_ * (step != nullptr ? step[i] : qdd_desired[i] - qdd_actual[i]);
+      const double eta = scheduled != nullptr ? scheduled[i] : learning_rate_;
+      r += eta * (step != nullptr ? step[i] : qdd_desired[i] - qdd_actual[i]);
       w = (1.0 - smoothing_) * w + smoothing_ * r;
     }
     if (raw != nullptr) raw[i] = r;

@@ -27,6 +27,11 @@ namespace idlearn {
 /// Caution: where w is the loop's only feedback (no policy gains), w = eta / dt (v_d - v) + const with
 /// beta = 1, and a skipped tick leaves a lasting velocity error; see docs/measurement_gate.md.
 ///
+/// Scheduled learning rate (option `reads_learning_rate`, off by default): adds the input "learning_rate"
+/// (one eta per joint, e.g. LearningRateSchedule's output of that name), used in place of the constant eta
+/// in the step of the same tick; "w" then also feeds through from it. A tick whose scheduled eta is not
+/// finite and >= 0 is rejected like a non-finite acceleration (r and w kept, counted in RejectedSamples()).
+///
 /// Inertia-weighted step (an option beyond the paper): with a step model, the raw step is
 ///   r[k] = r[k-1] + eta * M_hat(q[k-1]) (qdd_d[k-1] - qdd_a[k-1]),
 /// M_hat the model's mass matrix at the previous tick's measured position (input "q"), computed as
@@ -37,14 +42,14 @@ namespace idlearn {
 class OffsetAdapter final : public Block {
  public:
   /// The paper's step. `learning_rate` eta >= 0 [torque per unit acceleration], `smoothing` beta in
-  /// (0, 1]; `reads_sample_trusted` adds the input "sample_trusted" (see the class comment). Throws
-  /// std::invalid_argument naming the parameter and its range.
+  /// (0, 1]; `reads_sample_trusted` adds the input "sample_trusted", `reads_learning_rate` the input
+  /// "learning_rate" (see the class comment). Throws std::invalid_argument naming the parameter and its range.
   OffsetAdapter(int num_joints, double learning_rate, double smoothing, double period_sec,
-                bool reads_sample_trusted = false);
+                bool reads_sample_trusted = false, bool reads_learning_rate = false);
   /// The inertia-weighted step with `step_model`'s M_hat (not null; its joint count is the block's), eta
   /// >= 0 dimensionless; adds the input "q". Throws std::invalid_argument as above or for a null model.
   OffsetAdapter(std::shared_ptr<const InverseDynamicsModel> step_model, double learning_rate, double smoothing,
-                double period_sec, bool reads_sample_trusted = false);
+                double period_sec, bool reads_sample_trusted = false, bool reads_learning_rate = false);
 
   /// Scratch of the inertia-weighted step (none for the paper's step).
   std::unique_ptr<BlockWorkspace> MakeWorkspace() const override;
@@ -62,6 +67,8 @@ class OffsetAdapter final : public Block {
   bool inertia_weighted() const { return static_cast<bool>(step_model_); }
   /// Whether the block has the input "sample_trusted" and learns only on trusted ticks.
   bool reads_sample_trusted() const { return reads_sample_trusted_; }
+  /// Whether the block has the input "learning_rate" and steps with it instead of learning_rate().
+  bool reads_learning_rate() const { return reads_learning_rate_; }
 
  private:
   /// What a tick's update did with its measurement.
@@ -78,10 +85,12 @@ class OffsetAdapter final : public Block {
   double smoothing_;
   std::shared_ptr<const InverseDynamicsModel> step_model_;  // null: the paper's step
   bool reads_sample_trusted_;
+  bool reads_learning_rate_;
   InputPort qdd_desired_;
   InputPort qdd_actual_;
   InputPort q_;                    // inertia-weighted step only
   InputPort sample_trusted_;       // reads_sample_trusted only
+  InputPort scheduled_rate_;       // reads_learning_rate only
   DiscreteStateIndex previous_q_;  // inertia-weighted step only
   DiscreteStateIndex raw_offset_;
   DiscreteStateIndex offset_;

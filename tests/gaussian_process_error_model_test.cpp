@@ -187,6 +187,22 @@ struct ReferenceWindow {
     }
     return k_star.dot(k.llt().solve(y));
   }
+  /// Dense latent posterior variance over the prior's at `query`: 1 - k_*^T (K + sigma_y^2 I)^-1 k_* / sigma_f^2.
+  double PosteriorVarianceRatio(const Eigen::VectorXd& query, const GpHyperparameters& theta) const {
+    const int n = count();
+    const double prior = theta.signal_std * theta.signal_std;
+    const auto kernel = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+      return prior * std::exp(-(a - b).squaredNorm() / (2.0 * theta.length_scale * theta.length_scale));
+    };
+    Eigen::MatrixXd k(n, n);
+    Eigen::VectorXd k_star(n);
+    for (int i = 0; i < n; ++i) {
+      for (int m = 0; m < n; ++m) k(i, m) = kernel(inputs[i], inputs[m]);
+      k(i, i) += theta.noise_std * theta.noise_std;
+      k_star[i] = kernel(inputs[i], query);
+    }
+    return 1.0 - k_star.dot(k.llt().solve(k_star)) / prior;
+  }
 };
 
 Eigen::VectorXd Query(const Script& s, std::int64_t k) {
@@ -728,6 +744,49 @@ TEST(GaussianProcessErrorModelTest, ConstructorErrorsNameTheParameterAndRange) {
   params.initial.length_scale = 1e4;
   EXPECT_TRUE(Rejects(params, {"initial", "bounds"}));
   EXPECT_TRUE(Rejects(SmallWindow(), {"model"}, nullptr));
+}
+
+TEST(GaussianProcessErrorModelTest, PredictiveVarianceRatioIsTheDensePosteriorVarianceOverThePrior) {
+  GaussianProcessErrorModel::Params params = SmallWindow();
+  params.computes_predictive_variance = true;
+  Script script;
+  constexpr int kTicks = 40;
+  auto model = std::make_shared<DiagonalInertiaModel>(kInertia);
+  DiagramBuilder builder;
+  auto& source = builder.Add<ScriptSource>("script", script);
+  auto& gp = builder.Add<GaussianProcessErrorModel>("gp", model, params, kDt);
+  for (const char* port : {"q", "qdot", "qdd_desired", "qdd_actual", "tau"}) {
+    builder.Connect(source.output(port), gp.input(port));
+  }
+  const Diagram diagram = builder.Build();
+  Simulator simulator(diagram);
+  std::vector<Eigen::VectorXd> ratio, psi;
+  simulator.AddMonitor([&](const Context& c) {
+    ratio.push_back(c.output(gp.output("predictive_variance_ratio")));
+    psi.push_back(c.output(gp.output("psi")));
+  });
+  simulator.Initialize();
+  for (int k = 0; k < kTicks; ++k) simulator.Step();
+  ReferenceWindow window{{}, {}, params.window_size};
+  double smallest = 1.0;
+  for (int k = 0; k < kTicks; ++k) {
+    for (int j = 0; j < kJoints; ++j) {
+      // gradient_steps = 0: theta stays at `initial` for both joints.
+      const double expected =
+          window.count() >= params.min_points ? window.PosteriorVarianceRatio(Query(script, k), params.initial) : 1.0;
+      EXPECT_NEAR(ratio[k][j], expected, 1e-9) << "tick " << k << " joint " << j;
+      EXPECT_GE(ratio[k][j], 0.0);
+      EXPECT_LE(ratio[k][j], 1.0);
+      smallest = std::min(smallest, ratio[k][j]);
+    }
+    window.Update(script, k);
+  }
+  EXPECT_LT(smallest, 0.5);  // the comparison is not between priors
+  // The option adds an output and changes nothing else: psi as without it, bit for bit.
+  params.computes_predictive_variance = false;
+  const Record plain = RunGp(script, params, kTicks);
+  for (int k = 0; k < kTicks; ++k) EXPECT_EQ(plain.psi[k], psi[k]) << "tick " << k;
+  EXPECT_EQ(GaussianProcessErrorModel(model, params, kDt).num_outputs(), 1);
 }
 
 }  // namespace

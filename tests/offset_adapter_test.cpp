@@ -476,5 +476,76 @@ TEST(OffsetAdapterTest, TheTrustInputIsDeclaredOnlyWhenAskedForAndTheOffsetReads
   EXPECT_THROWS_MESSAGE(builder.Build(), std::invalid_argument, "offset", "sample_trusted");
 }
 
+/// Outputs "learning_rate" from a per-tick table, reading no input.
+class ScriptedRates final : public Block {
+ public:
+  explicit ScriptedRates(std::vector<Eigen::VectorXd> rates) : rates_(std::move(rates)) {
+    DeclareOutputPort(
+        "learning_rate", kJoints, [this](const BlockContext& c, VectorView out) { out = rates_.at(c.tick()); },
+        DependsOn::Nothing());
+  }
+
+ private:
+  std::vector<Eigen::VectorXd> rates_;
+};
+
+/// The offsets w per tick of an adapter with the paper's step and constant eta `eta`, or (with `rates`) the
+/// scheduled eta of each tick from the input "learning_rate"; the rejected ticks in `rejected`.
+std::vector<Eigen::VectorXd> RunScheduledAdapter(const std::vector<Eigen::VectorXd>& desired,
+                                                 const std::vector<Eigen::VectorXd>& actual,
+                                                 const std::vector<Eigen::VectorXd>* rates, double eta,
+                                                 std::int64_t* rejected) {
+  DiagramBuilder builder;
+  auto& script = builder.Add<ScriptedAccelerations>("script", desired, actual);
+  auto& adapter = builder.Add<OffsetAdapter>("offset", kJoints, eta, 1.0, kDt, false, rates != nullptr);
+  builder.Connect(script.output("qdd_desired"), adapter.input("qdd_desired"));
+  builder.Connect(script.output("qdd_actual"), adapter.input("qdd_actual"));
+  if (rates != nullptr) {
+    auto& source = builder.Add<ScriptedRates>("rates", *rates);
+    builder.Connect(source.output("learning_rate"), adapter.input("learning_rate"));
+  }
+  const Diagram diagram = builder.Build();
+  Simulator simulator(diagram);
+  std::vector<Eigen::VectorXd> w;
+  simulator.AddMonitor([&](const Context& c) { w.push_back(c.output(adapter.output("w"))); });
+  simulator.Initialize();
+  for (std::size_t k = 0; k + 1 < desired.size(); ++k) simulator.Step();
+  *rejected = adapter.RejectedSamples(simulator.context());
+  return w;
+}
+
+TEST(OffsetAdapterTest, AScheduledLearningRateIsUsedPerJointAndTickInPlaceOfTheConstantOne) {
+  constexpr int kTicks = 40;
+  const Eigen::Vector2d d(1.5, -0.5);
+  const std::vector<Eigen::VectorXd> desired(kTicks, d);
+  const auto actual = ScriptedActual(kTicks);
+  std::vector<Eigen::VectorXd> rates;
+  for (int k = 0; k < kTicks; ++k) rates.push_back(Eigen::Vector2d(0.1 + 0.02 * k, 0.9 - 0.01 * k));
+  rates[10] = Eigen::Vector2d(0.3, kNaN);  // a non-finite rate: the tick is rejected, w kept
+  rates[20] = Eigen::Vector2d(-0.1, 0.2);  // a negative one too
+  std::int64_t rejected = 0;
+  const auto w = RunScheduledAdapter(desired, actual, &rates, 123.0, &rejected);
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (int k = 0; k < kTicks; ++k) {
+    // The step of tick k uses the rate of tick k: r[k] = r[k-1] + eta[k] (qdd_d[k-1] - qdd_a[k]).
+    if (k >= 1 && k != 10 && k != 20) sum += rates[k].cwiseProduct(d - actual[k]);
+    EXPECT_LT((w[k] - sum).cwiseAbs().maxCoeff(), 1e-12) << "tick " << k;
+  }
+  EXPECT_EQ(rejected, 2);
+  // A scheduled rate equal to the constant gives the constant adapter's offsets bit for bit.
+  const std::vector<Eigen::VectorXd> constant(kTicks, Eigen::Vector2d::Constant(0.35));
+  std::int64_t unused = 0;
+  const auto scheduled = RunScheduledAdapter(desired, actual, &constant, 123.0, &unused);
+  const auto fixed = RunScheduledAdapter(desired, actual, nullptr, 0.35, &unused);
+  EXPECT_EQ(scheduled, fixed);
+  // The input is declared only when asked for, and w reads it.
+  const OffsetAdapter adapter(kJoints, 0.5, 1.0, kDt, /*reads_sample_trusted=*/true, /*reads_learning_rate=*/true);
+  EXPECT_TRUE(adapter.reads_learning_rate());
+  ASSERT_EQ(adapter.num_inputs(), 4);
+  EXPECT_EQ(adapter.input_name(3), "learning_rate");
+  EXPECT_EQ(adapter.output_dependencies(0), (std::vector<int>{1, 2, 3}));
+  EXPECT_FALSE(OffsetAdapter(kJoints, 0.5, 1.0, kDt).reads_learning_rate());
+}
+
 }  // namespace
 }  // namespace idlearn
