@@ -12,6 +12,7 @@
 #include "diagrams/controller_variant.h"
 #include "diagrams/divergence_bounds.h"
 #include "diagrams/kuka/kuka_disturbances.h"
+#include "diagrams/learning_rate_schedule_config_keys.h"
 #include "diagrams/motion_estimator_choice.h"
 #include "diagrams/offset_step.h"
 #include "solvers/ode_integrator.h"
@@ -35,6 +36,9 @@ struct KukaConfig {
     // 1e-9 rad over a 1 s open-loop replay against a 1e-12 reference (tests/bench/kuka_plant_bench.cpp).
     integrator.relative_tolerance = 1e-7;
     integrator.absolute_tolerance = 1e-7;
+    // The scheduled eta spans the Tables II/III grid of rates (0.01, 0.05, 0.2).
+    learning_rate_schedule.params.min = 0.01;
+    learning_rate_schedule.params.max = 0.2;
   }
   double duration_sec = 20.0;         ///< simulated time
   double control_period_sec = 0.001;  ///< control tick (1 kHz, as the paper's KUKA loop)
@@ -43,6 +47,8 @@ struct KukaConfig {
   double learning_rate = 0.05;    ///< eta of the offset adapter (dimensionless with the inertia-weighted step)
   double offset_smoothing = 1.0;  ///< beta of the applied offset's smoothing, (0, 1]
   OffsetStep offset_step = OffsetStep::kInertiaWeighted;
+  /// learning_rate_schedule.*: a falling eta in place of learning_rate (off; min 0.01 and max 0.2)
+  LearningRateScheduleSettings learning_rate_schedule;
   std::int64_t seed = 1;  ///< seeds all noise of the run (biases included)
 
   // Noise, as the paper's simulation: torque bias and noise on the command, magnitude-dependent

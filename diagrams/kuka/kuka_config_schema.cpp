@@ -10,6 +10,7 @@
 #include "diagrams/integrator_config_keys.h"
 #include "diagrams/kuka/kuka_disturbance_keys.h"
 #include "diagrams/kuka/kuka_policies.h"
+#include "diagrams/learning_rate_schedule_config_keys.h"
 #include "diagrams/measurement_gate_config_keys.h"
 #include "diagrams/motion_estimator_config_keys.h"
 #include "diagrams/run_length_limits.h"
@@ -75,6 +76,9 @@ ConfigSchema<KukaConfig> MakeKukaConfigSchema() {
             "the controller's rigid-body model: kuka_lwr4_fitted (the fitted baseline), kuka_lwr4 (the true arm's "
             "rigid body) or a URDF file of 7 joints (e.g. a fitted_model.urdf); '' = kuka_lwr4",
             [](C& c) -> std::string& { return c.model_urdf; });
+  AddLearningRateScheduleKeys<C>(
+      s, [](C& c) -> LearningRateScheduleSettings& { return c.learning_rate_schedule; },
+      [](const C& c) { return c.control_period_sec; });
   AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
   AddMotionEstimatorKeys<C>(
       s, [](C& c) -> MotionEstimatorChoice& { return c.estimator; }, [](const C& c) { return c.control_period_sec; });

@@ -12,6 +12,7 @@
 #include "blocks/adder.h"
 #include "blocks/framework/diagram_builder.h"
 #include "blocks/framework/logged_simulation.h"
+#include "blocks/learning_rate_schedule.h"
 #include "blocks/noise_injector.h"
 #include "blocks/rbd_feedforward.h"
 #include "diagrams/divergence_watch.h"
@@ -97,13 +98,16 @@ KukaScenario::KukaScenario(const KukaConfig& config) : config_(config) {
   builder.Connect(sequencer.output("qdd_desired"), feedforward.input("qdd_desired"));
   builder.Connect(feedforward.output("tau_rbd"), torque.input("u0"));
   int term = 1;
+  const bool scheduled = use_offset && config.learning_rate_schedule.enabled;
   if (use_offset) {
     OffsetAdapter* offset = nullptr;
     if (config.offset_step == OffsetStep::kInertiaWeighted) {
-      offset = &builder.Add<OffsetAdapter>("offset", model, config.learning_rate, config.offset_smoothing, dt);
+      offset = &builder.Add<OffsetAdapter>("offset", model, config.learning_rate, config.offset_smoothing, dt,
+                                           /*reads_sample_trusted=*/false, /*reads_learning_rate=*/scheduled);
       builder.Connect(measured, offset->input("q"));
     } else {
-      offset = &builder.Add<OffsetAdapter>("offset", n, config.learning_rate, config.offset_smoothing, dt);
+      offset = &builder.Add<OffsetAdapter>("offset", n, config.learning_rate, config.offset_smoothing, dt,
+                                           /*reads_sample_trusted=*/false, /*reads_learning_rate=*/scheduled);
     }
     builder.Connect(sequencer.output("qdd_desired"), offset->input("qdd_desired"));
     builder.Connect(acceleration_noise.output("corrupted"), offset->input("qdd_actual"));
@@ -113,6 +117,7 @@ KukaScenario::KukaScenario(const KukaConfig& config) : config_(config) {
   if (use_gp) {
     GaussianProcessErrorModel::Params gp_params = config.gp;
     gp_params.reads_sample_trusted = gate_ != nullptr;  // behind the gate, learn only from vouched samples
+    gp_params.computes_predictive_variance = scheduled;
     auto& gp = builder.Add<GaussianProcessErrorModel>("gp", model, gp_params, dt);
     if (gate_) builder.Connect(gate_->output("sample_trusted"), gp.input("sample_trusted"));
     builder.Connect(measured, gp.input("q"));
@@ -122,6 +127,15 @@ KukaScenario::KukaScenario(const KukaConfig& config) : config_(config) {
     builder.Connect(torque.output("sum"), gp.input("tau"));
     builder.Connect(gp.output("psi"), torque.input("u" + std::to_string(term++)));
     gp_ = &gp;
+  }
+  if (scheduled) {
+    // Added last, so that no block's noise stream changes: the runs compare with the fixed rates seed by seed.
+    auto& schedule = builder.Add<LearningRateSchedule>("learning_rate_schedule", n,
+                                                       config.learning_rate_schedule.params, dt, use_gp);
+    builder.Connect(sequencer.output("qdd_desired"), schedule.input("qdd_desired"));
+    builder.Connect(acceleration_noise.output("corrupted"), schedule.input("qdd_actual"));
+    if (use_gp) builder.Connect(gp_->output("predictive_variance_ratio"), schedule.input("predictive_variance_ratio"));
+    builder.Connect(schedule.output("learning_rate"), offset_->input("learning_rate"));
   }
   builder.Connect(torque.output("sum"), torque_noise.input("signal"));
   builder.Connect(torque_noise.output("corrupted"), plant.input("tau"));

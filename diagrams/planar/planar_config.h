@@ -9,6 +9,7 @@
 #include "blocks/sensor_fault_injector.h"
 #include "diagrams/controller_variant.h"
 #include "diagrams/divergence_bounds.h"
+#include "diagrams/learning_rate_schedule_config_keys.h"
 #include "diagrams/motion_estimator_choice.h"
 #include "plants/planar_point_mass_plant.h"
 #include "solvers/ode_integrator.h"
@@ -28,8 +29,10 @@ struct PlanarConfig {
   double duration_sec = 5.0;         ///< simulated time
   double control_period_sec = 0.01;  ///< control tick (100 Hz in the paper's planar study)
   ControllerVariant variant = ControllerVariant::kGpConst;
-  double learning_rate = 0.5;            ///< eta of the offset adapter [N per m/s^2]
-  double offset_smoothing = 1.0;         ///< beta of the applied offset's exponential smoothing, (0, 1]
+  double learning_rate = 0.5;     ///< eta of the offset adapter [N per m/s^2]
+  double offset_smoothing = 1.0;  ///< beta of the applied offset's exponential smoothing, (0, 1]
+  /// learning_rate_schedule.*: a falling eta in place of learning_rate (off; min 0.1 and max 0.9, Table I's grid)
+  LearningRateScheduleSettings learning_rate_schedule;
   double noise_std = 1e-4;               ///< std of the Gaussian noise on measured positions [m]
   std::int64_t seed = 1;                 ///< seeds all noise of the run
   double policy_kp = 0.0;                ///< tracking policy position gain [1/s^2]

@@ -9,6 +9,7 @@
 #include "diagrams/divergence_config_keys.h"
 #include "diagrams/gaussian_process_config_keys.h"
 #include "diagrams/integrator_config_keys.h"
+#include "diagrams/learning_rate_schedule_config_keys.h"
 #include "diagrams/measurement_gate_config_keys.h"
 #include "diagrams/motion_estimator_config_keys.h"
 #include "diagrams/run_length_limits.h"
@@ -69,6 +70,9 @@ ConfigSchema<PlanarConfig> MakePlanarConfigSchema() {
             [](C& c) -> double& { return c.plant.friction.stribeck_velocity; })
       .Real("plant.friction.smoothing_velocity", positive, "tanh smoothing velocity [m/s]",
             [](C& c) -> double& { return c.plant.friction.smoothing_velocity; });
+  AddLearningRateScheduleKeys<C>(
+      s, [](C& c) -> LearningRateScheduleSettings& { return c.learning_rate_schedule; },
+      [](const C& c) { return c.control_period_sec; });
   AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
   AddMotionEstimatorKeys<C>(
       s, [](C& c) -> MotionEstimatorChoice& { return c.estimator; }, [](const C& c) { return c.control_period_sec; });
