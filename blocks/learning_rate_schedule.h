@@ -50,7 +50,7 @@ class LearningRateSchedule final : public Block {
   Eigen::VectorXd LearningRate(const Context& context) const;
   /// Ticks with a non-finite input that were not learned from.
   std::int64_t RejectedSamples(const Context& context) const;
-  /// Jumps of a joint's eta to max (sudden changes) so far, summed over joints.
+  /// Sudden changes that raised a joint's eta to max so far, summed over joints.
   std::int64_t Rises(const Context& context) const;
 
   const Params& params() const { return params_; }
