@@ -10,6 +10,7 @@
 #include "diagrams/integrator_config_keys.h"
 #include "diagrams/kuka/kuka_disturbance_keys.h"
 #include "diagrams/kuka/kuka_policies.h"
+#include "diagrams/learning_rate_schedule_config_keys.h"
 #include "diagrams/measurement_gate_config_keys.h"
 #include "diagrams/motion_estimator_config_keys.h"
 #include "diagrams/run_length_limits.h"
@@ -81,6 +82,9 @@ ConfigSchema<KukaConfig> MakeKukaConfigSchema() {
           "dynamics to rounding)",
           [](C& c, const std::string& v) { c.model_dynamics = ParseModelDynamics(v); },
           [](const C& c) { return ModelDynamicsName(c.model_dynamics); });
+  AddLearningRateScheduleKeys<C>(
+      s, [](C& c) -> LearningRateScheduleSettings& { return c.learning_rate_schedule; },
+      [](const C& c) { return c.control_period_sec; });
   AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
   AddMotionEstimatorKeys<C>(
       s, [](C& c) -> MotionEstimatorChoice& { return c.estimator; }, [](const C& c) { return c.control_period_sec; });
