@@ -8,6 +8,10 @@
 
 #include "solvers/kernel_exp.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace idlearn {
 namespace {
 
@@ -57,6 +61,42 @@ bool FactorIsWellConditioned(const Eigen::Ref<const Eigen::MatrixXd>& factor) {
     largest = std::max(largest, factor(j, j));
   }
   return smallest >= kMinFactorDiagonalRatio * largest;
+}
+
+/// The cosine, sine and 1 / cosine of one rotation of the factor update.
+struct PlaneRotation {
+  double cos;
+  double sin;
+  double inverse_cos;
+};
+
+/// One column of the factor update's sweep: for each of the `count` entries below the diagonal,
+/// u = (l_i + s_u w_i) / c_u, w_i = c_u w_i - s_u u (the Givens update by w), then
+/// l_i = (u - s_d d_i) / c_d, d_i = c_d d_i - s_d l_i (the hyperbolic downdate by d). Two entries at a time
+/// with SSE2 where available: the same operations entry by entry, so the same bits as the scalar loop.
+void RotateBelowDiagonal(double* column, double* w, double* d, Eigen::Index count, const PlaneRotation& update,
+                         const PlaneRotation& downdate) {
+  Eigen::Index i = 0;
+#if defined(__SSE2__)
+  const __m128d cu = _mm_set1_pd(update.cos), su = _mm_set1_pd(update.sin), icu = _mm_set1_pd(update.inverse_cos);
+  const __m128d cd = _mm_set1_pd(downdate.cos), sd = _mm_set1_pd(downdate.sin), icd = _mm_set1_pd(downdate.inverse_cos);
+  for (; i + 2 <= count; i += 2) {
+    const __m128d wi = _mm_loadu_pd(w + i);
+    const __m128d di = _mm_loadu_pd(d + i);
+    const __m128d after_update = _mm_mul_pd(_mm_add_pd(_mm_loadu_pd(column + i), _mm_mul_pd(su, wi)), icu);
+    _mm_storeu_pd(w + i, _mm_sub_pd(_mm_mul_pd(cu, wi), _mm_mul_pd(su, after_update)));
+    const __m128d after_downdate = _mm_mul_pd(_mm_sub_pd(after_update, _mm_mul_pd(sd, di)), icd);
+    _mm_storeu_pd(d + i, _mm_sub_pd(_mm_mul_pd(cd, di), _mm_mul_pd(sd, after_downdate)));
+    _mm_storeu_pd(column + i, after_downdate);
+  }
+#endif
+  for (; i < count; ++i) {
+    const double after_update = (column[i] + update.sin * w[i]) * update.inverse_cos;
+    w[i] = update.cos * w[i] - update.sin * after_update;
+    const double after_downdate = (after_update - downdate.sin * d[i]) * downdate.inverse_cos;
+    d[i] = downdate.cos * d[i] - downdate.sin * after_downdate;
+    column[i] = after_downdate;
+  }
 }
 
 /// log p(y | X, theta) = -y^T alpha / 2 - sum_i log L_ii - n log(2 pi) / 2 from y^T alpha and the factor L.
@@ -299,17 +339,9 @@ bool SquaredExponentialGp::UpdateFactorForChangedPoint(Eigen::Index n, Eigen::In
     const double cos_downdate = downdated / updated, sin_downdate = d(k) / updated;
     factor(c, c) = downdated;
     const double inverse_cos_update = 1.0 / cos_update, inverse_cos_downdate = 1.0 / cos_downdate;
-    // Per entry i below the diagonal: u = (L_i + s_u w_i) / c_u, w_i = c_u w_i - s_u u, L_i = (u - s_d d_i) / c_d,
-    // d_i = c_d d_i - s_d L_i; as whole-segment expressions, which Eigen vectorises (the same operations
-    // entry by entry, so the same bits as the scalar loop).
-    const Eigen::Index rest = below - k - 1;
-    auto column = factor.col(c).segment(c + 1, rest).array();
-    auto wk = w.segment(k + 1, rest).array();
-    auto dk = d.segment(k + 1, rest).array();
-    column = (column + sin_update * wk) * inverse_cos_update;
-    wk = cos_update * wk - sin_update * column;
-    column = (column - sin_downdate * dk) * inverse_cos_downdate;
-    dk = cos_downdate * dk - sin_downdate * column;
+    RotateBelowDiagonal(factor.col(c).data() + c + 1, w.data() + k + 1, d.data() + k + 1, below - k - 1,
+                        PlaneRotation{cos_update, sin_update, inverse_cos_update},
+                        PlaneRotation{cos_downdate, sin_downdate, inverse_cos_downdate});
   }
   return true;
 }

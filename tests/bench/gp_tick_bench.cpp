@@ -261,7 +261,7 @@ const bool registered = [] {
           ->Args({joints, n})
           ->Iterations(ReferenceTicks(joints, n))
           ->Unit(benchmark::kMicrosecond);
-      for (const int period : {1, 10}) {
+      for (const int period : {1, 10, 20}) {
         for (const int workers : {1, 2}) {
           if (joints == 1 && workers > 1) continue;
           benchmark::RegisterBenchmark("BM_GpBlockTick", BM_GpBlockTick)
