@@ -120,6 +120,8 @@ SquaredExponentialGp::SquaredExponentialGp(int capacity) : capacity_(capacity) {
     slot.distances = Eigen::MatrixXd::Zero(capacity, capacity);
     slot.exp_scale = std::numeric_limits<double>::quiet_NaN();
     slot.alpha = Eigen::VectorXd::Zero(capacity);
+    slot.forward = Eigen::VectorXd::Zero(capacity);
+    slot.targets = Eigen::VectorXd::Zero(capacity);
   }
   inverse_ = Eigen::MatrixXd::Zero(capacity, capacity);
   scratch_ = Eigen::VectorXd::Zero(capacity);
@@ -305,7 +307,8 @@ double SquaredExponentialGp::FactorRow(Eigen::Index s, FitSlot& slot) {
   return signal_variance * slot.kernel_exp(s, s) + slot.theta.noise_std * slot.theta.noise_std - row.squaredNorm();
 }
 
-bool SquaredExponentialGp::UpdateFactorForChangedPoint(Eigen::Index n, Eigen::Index s, FitSlot& slot) {
+bool SquaredExponentialGp::UpdateFactorForChangedPoint(Eigen::Index n, Eigen::Index s, FitSlot& slot,
+                                                       const double* targets) {
   // K = [A . .; k_s^T k_ss .; B k_Bs K_BB] in the order (points < s, s, points > s): the factor's rows < s
   // and its columns < s stay. Row s follows by forward substitution; column s below the diagonal is
   // (k_Bs - L_BA l_s) / l_ss; and as K_BB = L_BA L_BA^T + l_Bs l_Bs^T + L_BB L_BB^T holds before and after,
@@ -318,12 +321,27 @@ bool SquaredExponentialGp::UpdateFactorForChangedPoint(Eigen::Index n, Eigen::In
   if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
   const double diagonal = std::sqrt(pivot);
   factor(s, s) = diagonal;
-  if (below == 0) return true;
+  if (below == 0) {
+    if (targets != nullptr) {
+      slot.forward(s) = (targets[s] - scratch_.head(s).dot(slot.forward.head(s))) / diagonal;
+    }
+    return true;
+  }
   const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
   auto v = factor.col(s).segment(s + 1, below);
   v = signal_variance * slot.kernel_exp.col(s).segment(s + 1, below);
   v.noalias() -= factor.block(s + 1, 0, below, s) * scratch_.head(s);
   v *= 1.0 / diagonal;
+  auto forward = slot.forward.head(n);
+  if (targets != nullptr) {
+    // z_s from the new row s (still in scratch_), then the right-hand side of rows > s less the columns
+    // <= s; the sweep below finishes the substitution column by column.
+    forward(s) = (targets[s] - scratch_.head(s).dot(forward.head(s))) / diagonal;
+    auto rest = forward.segment(s + 1, below);
+    rest = Eigen::Map<const Eigen::VectorXd>(targets + s + 1, below);
+    rest.noalias() -= factor.block(s + 1, 0, below, s) * forward.head(s);
+    rest -= forward(s) * v;
+  }
   // One sweep over the columns of L_BB: a rank-1 update by w (Givens) then a downdate by v (hyperbolic).
   // v is copied: column s must keep it.
   auto d = scratch_.head(below);
@@ -342,6 +360,10 @@ bool SquaredExponentialGp::UpdateFactorForChangedPoint(Eigen::Index n, Eigen::In
     RotateBelowDiagonal(factor.col(c).data() + c + 1, w.data() + k + 1, d.data() + k + 1, below - k - 1,
                         PlaneRotation{cos_update, sin_update, inverse_cos_update},
                         PlaneRotation{cos_downdate, sin_downdate, inverse_cos_downdate});
+    if (targets != nullptr) {  // column c is final: its step of the forward substitution
+      forward(c) /= downdated;
+      forward.segment(c + 1, below - k - 1) -= forward(c) * factor.col(c).segment(c + 1, below - k - 1);
+    }
   }
   return true;
 }
@@ -382,28 +404,44 @@ bool SquaredExponentialGp::FitChangedPoint(const Eigen::Ref<const Eigen::MatrixX
   slot.exp_size = static_cast<int>(n);
   slot.size = 0;
 
-  if (!UpdateFactorForChangedPoint(n, s, slot) || !FactorIsWellConditioned(slot.factor.topLeftCorner(n, n))) {
+  // z = L^-1 y keeps its first s entries if y does (L keeps its first s rows).
+  const bool forward_reusable = (targets.head(s).array() == slot.targets.head(s).array()).all();
+  if (!UpdateFactorForChangedPoint(n, s, slot, forward_reusable ? targets.data() : nullptr) ||
+      !FactorIsWellConditioned(slot.factor.topLeftCorner(n, n))) {
     // A full factorisation (with jitter if needed, by the same rule as a fresh fit); the exponentials are
     // current, so Fit only compares D.
     return Fit(squared_distances, targets, theta);
   }
   ++slot.updates_since_factorisation;
   ++factor_updates_;
-  return FinishFit(targets, 0.0, slot);
+  return forward_reusable ? FinishFitFromForward(targets, 0.0, slot) : FinishFit(targets, 0.0, slot);
 }
 
 bool SquaredExponentialGp::FinishFit(const Eigen::Ref<const Eigen::VectorXd>& targets, double jitter, FitSlot& slot) {
   const Eigen::Index n = targets.size();
   const auto factor = slot.factor.topLeftCorner(n, n);
+  // Column by column (the order the factor update's sweep uses): z_j = b_j / L_jj, b_i -= z_j L_ij below.
+  auto forward = slot.forward.head(n);
+  forward = targets;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    forward(j) /= factor(j, j);
+    forward.tail(n - j - 1) -= forward(j) * factor.col(j).tail(n - j - 1);
+  }
+  return FinishFitFromForward(targets, jitter, slot);
+}
+
+bool SquaredExponentialGp::FinishFitFromForward(const Eigen::Ref<const Eigen::VectorXd>& targets, double jitter,
+                                                FitSlot& slot) {
+  const Eigen::Index n = targets.size();
+  const auto factor = slot.factor.topLeftCorner(n, n);
   auto alpha = slot.alpha.head(n);
-  alpha = targets;
-  const auto lower = factor.triangularView<Eigen::Lower>();
-  lower.solveInPlace(alpha);
-  lower.transpose().solveInPlace(alpha);
+  alpha = slot.forward.head(n);
+  factor.triangularView<Eigen::Lower>().transpose().solveInPlace(alpha);
   const double data_fit = targets.dot(alpha);
   // The log likelihood is finite exactly when y^T alpha is: the factor's diagonal is positive and finite.
   if (!std::isfinite(data_fit)) return false;
 
+  slot.targets.head(n) = targets;
   slot.jitter = jitter;
   slot.data_fit = data_fit;
   slot.size = static_cast<int>(n);

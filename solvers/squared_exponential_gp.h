@@ -151,6 +151,8 @@ class SquaredExponentialGp {
     int exp_size = 0;            ///< kernel_exp and distances hold exp_size points.
     double exp_scale = 0.0;      ///< -1 / (2 lambda^2) of kernel_exp (NaN: none yet).
     Eigen::VectorXd alpha;       ///< K^-1 y.
+    Eigen::VectorXd forward;     ///< z = L^-1 y, so that alpha = L^-T z.
+    Eigen::VectorXd targets;     ///< y of the fit (z's first entries stay valid while y's do).
     GpHyperparameters theta{1.0, 1.0, 1.0};
     int size = 0;
     double data_fit = 0.0;                ///< y^T alpha.
@@ -172,14 +174,18 @@ class SquaredExponentialGp {
   /// Row `s` of L from row `s` of K (forward substitution with the leading s x s factor); returns the
   /// remaining pivot K(s, s) - |L(s, 0:s)|^2 (not yet square-rooted).
   double FactorRow(Eigen::Index s, FitSlot& slot);
-  /// Replaces point s of the slot's factor of n points (see FitChangedPoint). Returns false if the update
-  /// loses positive definiteness (the factor is then unspecified).
-  bool UpdateFactorForChangedPoint(Eigen::Index n, Eigen::Index s, FitSlot& slot);
+  /// Replaces point s of the slot's factor of n points (see FitChangedPoint). With `targets` (not null;
+  /// their first s entries those of the slot's previous fit), also completes slot.forward = L^-1 y from its
+  /// unchanged first s entries, each column's step as soon as the sweep has finished that column. Returns
+  /// false if the update loses positive definiteness (the factor and slot.forward are then unspecified).
+  bool UpdateFactorForChangedPoint(Eigen::Index n, Eigen::Index s, FitSlot& slot, const double* targets);
   /// LogMarginalLikelihoodWithJitter of `slot` (`caller` names the public method in errors).
   double LogLikelihoodWithJitter(const FitSlot& slot, const Eigen::Ref<const Eigen::VectorXd>& targets, double jitter,
                                  const char* caller);
-  /// alpha, y^T alpha and the log likelihood from the slot's factor; sets size on success.
+  /// z = L^-1 y by forward substitution, then FinishFitFromForward.
   bool FinishFit(const Eigen::Ref<const Eigen::VectorXd>& targets, double jitter, FitSlot& slot);
+  /// alpha = L^-T z from the slot's forward z and y^T alpha; keeps y; sets size on success.
+  bool FinishFitFromForward(const Eigen::Ref<const Eigen::VectorXd>& targets, double jitter, FitSlot& slot);
 
   int capacity_;
   std::array<FitSlot, 2> slots_;

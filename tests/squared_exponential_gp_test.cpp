@@ -11,6 +11,7 @@
 #include <memory>
 #include <random>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "solvers/kernel_exp.h"
@@ -256,6 +257,32 @@ TEST(SquaredExponentialGpTest, ChangedPointUpdatesMatchFreshFitsOverLongChains) 
   const std::int64_t fresh_factorisations = 1 + (kTicks - 1) / (kCapacity + 1);
   EXPECT_EQ(gp.factor_updates(), kTicks - fresh_factorisations);
   EXPECT_EQ(gp.jitter_recoveries(), 0);
+}
+
+TEST(SquaredExponentialGpTest, ChangedPointUpdatesMatchFreshFitsWhenOtherTargetsChangeToo) {
+  // The update keeps z = L^-1 y's entries before the changed point only while y keeps them: a target
+  // changed before the point (z recomputed), after it (z of the new y), or at it alone (z kept).
+  constexpr int kCapacity = 20;
+  std::mt19937 rng(37);
+  Eigen::MatrixXd x = RandomInputs(4, kCapacity, rng);
+  Eigen::VectorXd y = SmoothTargets(x, rng, 0.05);
+  Eigen::MatrixXd d(kCapacity, kCapacity);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  SquaredExponentialGp gp(kCapacity);
+  const GpHyperparameters theta{0.1, 1.0, 1.0};
+  ASSERT_TRUE(gp.Fit(d, y, theta));
+  const std::vector<std::pair<int, int>> changes = {{9, 9}, {9, 2}, {9, 15}, {0, 0}, {0, 19}, {19, 19}, {19, 4}};
+  int case_index = 0;
+  for (const auto& [point, other] : changes) {
+    x.col(point) = RandomInputs(4, 1, rng);
+    y(point) += 0.3;
+    y(other) -= 0.7;  // == point: only the replaced point's target changes
+    SquaredExponentialGp::ComputeSquaredDistances(x, d);
+    const std::int64_t updates_before = gp.factor_updates();
+    ASSERT_TRUE(gp.FitChangedPoint(d, y, theta, point));
+    EXPECT_EQ(gp.factor_updates(), updates_before + 1) << "case " << case_index;
+    ExpectEqualsFreshFit(gp, d, y, theta, 1e-12, case_index++);
+  }
 }
 
 TEST(SquaredExponentialGpTest, ChangedPointFallsBackToAFullFitWhereAnUpdateDoesNotApply) {
