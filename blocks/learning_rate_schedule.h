@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// A falling learning rate for the offset adapter (the paper's future work, issue 9 part 3): eta falls
+/// A falling learning rate for the offset adapter (the paper's future work): eta falls
 /// while the residuals say the model is accurate and jumps back on a sudden change.
 
 #include <Eigen/Core>
