@@ -101,6 +101,13 @@ GaussianProcessErrorModel::GaussianProcessErrorModel(std::shared_ptr<const Inver
   Require(params_.worker_threads >= 1 && params_.worker_threads <= WorkerPool::kMaxThreads,
           "worker_threads must be in [1, " + std::to_string(WorkerPool::kMaxThreads) + "], got " +
               std::to_string(params_.worker_threads));
+  const auto check_weight = [](double w, const char* name) {
+    Require(std::isfinite(w) && w > 0.0 && w <= kMaxInputWeight,
+            std::string("input_weights.") + name + " must be in (0, 1e6], got " + std::to_string(w));
+  };
+  check_weight(params_.input_weights.q, "q");
+  check_weight(params_.input_weights.qdot, "qdot");
+  check_weight(params_.input_weights.qdd, "qdd");
   const auto& lo = params_.hyperparameters.lower;
   const auto& hi = params_.hyperparameters.upper;
   const auto& th = params_.initial;
@@ -112,6 +119,11 @@ GaussianProcessErrorModel::GaussianProcessErrorModel(std::shared_ptr<const Inver
   num_joints_ = model_->num_joints();
   input_dim_ = 3 * num_joints_;
   const int j = num_joints_;
+  const InputWeights& w = params_.input_weights;
+  weights_inputs_ = w.q != 1.0 || w.qdot != 1.0 || w.qdd != 1.0;
+  input_weight_.resize(input_dim_);
+  input_weight_ << Eigen::VectorXd::Constant(j, w.q), Eigen::VectorXd::Constant(j, w.qdot),
+      Eigen::VectorXd::Constant(j, w.qdd);
   q_ = DeclareInputPort("q", j);
   qdot_ = DeclareInputPort("qdot", j);
   qdd_desired_ = DeclareInputPort("qdd_desired", j);
@@ -160,6 +172,7 @@ void GaussianProcessErrorModel::Predict(const BlockContext& context, double* psi
   const int count = static_cast<int>(context.discrete_state(window_count_)[0]);
   const int j = num_joints_;
   ws.query << context.input(q_), context.input(qdot_), context.input(qdd_desired_);
+  WeightInput(ws.query);
   if (count < params_.min_points || !ws.query.allFinite()) {
     // No trustworthy model yet (or an invalid query): the prediction decays with kappa toward 0.
     for (int k = 0; k < j; ++k) psi[k] = count < params_.min_points ? (1.0 - kappa) * previous_psi[k] : previous_psi[k];
@@ -187,6 +200,7 @@ void GaussianProcessErrorModel::CalcVarianceRatio(const BlockContext& context, V
   const int count = static_cast<int>(context.discrete_state(window_count_)[0]);
   ratio.setOnes();  // the prior
   ws.query << context.input(q_), context.input(qdot_), context.input(qdd_desired_);
+  WeightInput(ws.query);
   if (count < params_.min_points || !ws.query.allFinite()) return;
   const Eigen::Map<const Eigen::MatrixXd> inputs(context.discrete_state(window_inputs_).data(), input_dim_,
                                                  params_.window_size);
@@ -221,6 +235,7 @@ void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValu
     const auto tau = context.discrete_state(previous_tau_);
     const auto qdd_actual = context.input(qdd_actual_);
     ws.point << q, qdot, qdd_actual;
+    WeightInput(ws.point);
     model_->CalcTorque(q, qdot, qdd_actual, ws.model_torque, ws.model.get());
     ws.target = tau - ws.model_torque;
     if (ws.point.allFinite() && ws.target.allFinite()) {
@@ -297,6 +312,10 @@ void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValu
 bool GaussianProcessErrorModel::TakesHyperparameterStep(std::int64_t update, int joint) const {
   const int period = params_.hyperparameter_period_ticks;
   return update % period == joint % period;
+}
+
+void GaussianProcessErrorModel::WeightInput(Eigen::VectorXd& x) const {
+  if (weights_inputs_) x.array() *= input_weight_.array();
 }
 
 std::int64_t GaussianProcessErrorModel::RejectedSamples(const Context& context) const {

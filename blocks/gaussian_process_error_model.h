@@ -38,6 +38,12 @@ namespace idlearn {
 /// tick's q, qdot and tau are stored as usual for the next point, so the window is the same as if that
 /// point had never been presented.
 ///
+/// Input weights (Params::input_weights, all 1 by default = the paper's isotropic GP): the GP's input is
+/// (w_q q, w_qdot qdot, w_qdd qdd) for the window's points and the queries alike, i.e. one fixed length
+/// scale per group, lambda / w (a fixed ARD over the three groups of mixed units). The window state
+/// "window_inputs" holds the weighted inputs; the targets use the unweighted ones. With all weights 1 no
+/// multiplication is done (the same bits as without the option).
+///
 /// Predictive variance (Params::computes_predictive_variance, off by default): adds the output
 /// "predictive_variance_ratio" (J values in [0, 1], reading q, qdot and qdd_desired like "psi"): per joint,
 /// the latent posterior variance at this tick's query divided by the prior's, (sigma_f^2 - k_*^T K^-1 k_*) /
@@ -56,6 +62,14 @@ namespace idlearn {
 /// update between steps.
 class GaussianProcessErrorModel final : public Block {
  public:
+  /// Weights of the GP's three input groups (see the class comment); each finite and in (0, kMaxInputWeight].
+  struct InputWeights {
+    double q = 1.0;     ///< w_q [1 / position unit]
+    double qdot = 1.0;  ///< w_qdot [1 / velocity unit]
+    double qdd = 1.0;   ///< w_qdd [1 / acceleration unit]
+  };
+  static constexpr double kMaxInputWeight = 1e6;
+
   /// Configuration; ranges are checked by the constructor.
   struct Params {
     int window_size = 50;                          ///< N >= 2 points
@@ -76,6 +90,8 @@ class GaussianProcessErrorModel final : public Block {
     bool reads_sample_trusted = false;
     /// Adds the output "predictive_variance_ratio" (see the class comment).
     bool computes_predictive_variance = false;
+    /// Per-group input weights (all 1: the paper's GP; see the class comment).
+    InputWeights input_weights;
   };
   static constexpr int kMaxHyperparameterPeriodTicks = 1000000;
 
@@ -110,11 +126,15 @@ class GaussianProcessErrorModel final : public Block {
   void Predict(const BlockContext& context, double* psi) const;
   /// Whether joint `joint` takes a hyperparameter step at update number `update`.
   bool TakesHyperparameterStep(std::int64_t update, int joint) const;
+  /// Multiplies a GP input (q, qdot, qdd) by the input weights, in place; nothing if they are all 1.
+  void WeightInput(Eigen::VectorXd& x) const;
 
   std::shared_ptr<const InverseDynamicsModel> model_;
   Params params_;
   int num_joints_;
   int input_dim_;
+  bool weights_inputs_ = false;   // some input weight differs from 1
+  Eigen::VectorXd input_weight_;  // input_dim: w_q (J times), w_qdot (J), w_qdd (J)
   InputPort q_, qdot_, qdd_desired_, qdd_actual_, tau_;
   InputPort sample_trusted_;                                      // Params::reads_sample_trusted only
   DiscreteStateIndex window_inputs_;                              // input_dim x N, column-major ring buffer

@@ -82,6 +82,18 @@ void AddGaussianProcessKeys(ConfigSchema<Config>& schema,
         .Real(std::string("gp.upper.") + names[i], positive, std::string("upper bound of ") + meanings[i],
               [gp, pick](Config& c) -> double& { return pick(gp(c).hyperparameters.upper); });
   }
+  const ConfigRange weight{0.0, GaussianProcessErrorModel::kMaxInputWeight, true, false};
+  schema
+      .Real(
+          "gp.input_weight.q", weight,
+          "weight w_q of q in the GP's input (length scale lambda / w_q for q; 1 = the paper's GP) [1 / m or 1 / rad]",
+          [gp](Config& c) -> double& { return gp(c).input_weights.q; })
+      .Real("gp.input_weight.qdot", weight,
+            "weight w_qdot of qdot in the GP's input (1 = the paper's GP) [s / m or s / rad]",
+            [gp](Config& c) -> double& { return gp(c).input_weights.qdot; })
+      .Real("gp.input_weight.qdd", weight,
+            "weight w_qdd of qdd in the GP's input (1 = the paper's GP) [s^2 / m or s^2 / rad]",
+            [gp](Config& c) -> double& { return gp(c).input_weights.qdd; });
   schema.CrossCheck([gp](const Config& c, const std::string& source) {
     Config copy = c;
     CheckGaussianProcessKeys(gp(copy), source);

@@ -704,6 +704,82 @@ TEST(GaussianProcessErrorModelTest, StateSetFromOutsideIsFollowedNotTheCachedWin
   ExpectBlockMatchesReference(ArmParams(20, 1, 1.0), 120, 14, /*expect_rejections=*/false, /*restore_tick=*/80);
 }
 
+/// psi and every joint's hyperparameters of `params` over the arm signals `x`, tick by tick, run with `model`.
+struct ArmRecord {
+  std::vector<Eigen::VectorXd> psi;
+  std::vector<std::vector<GpHyperparameters>> theta;
+  std::int64_t accepted = 0, rejected = 0;
+};
+
+ArmRecord RunArm(const ArmSignals& x, std::shared_ptr<const InverseDynamicsModel> model,
+                 const GaussianProcessErrorModel::Params& params, int ticks) {
+  DiagramBuilder builder;
+  auto& source = builder.Add<ArmSource>("signals", x);
+  auto& gp = builder.Add<GaussianProcessErrorModel>("gp", std::move(model), params, kDt);
+  for (const char* port : {"q", "qdot", "qdd_desired", "qdd_actual", "tau"}) {
+    builder.Connect(source.output(port), gp.input(port));
+  }
+  const Diagram diagram = builder.Build();
+  std::unique_ptr<Context> context = diagram.CreateContext();
+  ArmRecord record;
+  for (int k = 0; k < ticks; ++k) {
+    context->SetTick(k, k * kDt);
+    diagram.EvaluateOutputs(*context);
+    record.psi.push_back(context->output(gp.output("psi")));
+    diagram.ApplyDiscreteUpdates(*context);
+    record.theta.emplace_back();
+    for (int j = 0; j < kArmJoints; ++j) record.theta.back().push_back(gp.Hyperparameters(*context, j));
+  }
+  record.accepted = gp.AcceptedUpdates(*context);
+  record.rejected = gp.RejectedUpdates(*context);
+  return record;
+}
+
+TEST(GaussianProcessErrorModelTest, InputWeightsEqualInputsScaledByHand) {
+  // Weights (a, b, c) against the unweighted block fed a q, b qdot, c qdd_desired and c qdd_actual, with
+  // the model's inertia divided by c so that its torque, hence every target, is the same: c = 1/4 is a
+  // power of two, so (4 m) (qdd / 4) == m qdd exactly and the two runs must agree to the bit, through the
+  // hyperparameter steps (accepted and rejected) and the sliding window.
+  constexpr int kTicks = 120;
+  const ArmSignals x = MakeArmSignals(kTicks, 21);
+  const double a = 0.3, b = 2.5, c = 0.25;
+  GaussianProcessErrorModel::Params weighted = ArmParams(20, 2, 1.0);
+  weighted.input_weights = {a, b, c};
+  ArmSignals scaled = x;
+  scaled.q *= a;
+  scaled.qdot *= b;
+  scaled.qdd_desired *= c;
+  scaled.qdd_actual *= c;
+  Eigen::VectorXd inertia(kArmJoints);
+  inertia << 2.5, 1.5, 1.2, 0.8, 0.5, 0.3, 0.2;
+  const ArmRecord by_weights = RunArm(x, ArmModel(), weighted, kTicks);
+  const ArmRecord by_hand =
+      RunArm(scaled, std::make_shared<DiagonalInertiaModel>(inertia / c), ArmParams(20, 2, 1.0), kTicks);
+  const ArmRecord unweighted = RunArm(x, ArmModel(), ArmParams(20, 2, 1.0), kTicks);
+  for (int k = 0; k < kTicks; ++k) {
+    ASSERT_EQ(by_weights.psi[k], by_hand.psi[k]) << "tick " << k;
+    for (int j = 0; j < kArmJoints; ++j) ExpectSameTheta(by_weights.theta[k][j], by_hand.theta[k][j]);
+  }
+  EXPECT_EQ(by_weights.accepted, by_hand.accepted);
+  EXPECT_EQ(by_weights.rejected, by_hand.rejected);
+  EXPECT_GT(by_weights.accepted, 0);
+  EXPECT_NE(by_weights.psi.back(), unweighted.psi.back());  // the weights do change the GP
+  EXPECT_GT(by_weights.psi.back().cwiseAbs().maxCoeff(), 0.01);
+}
+
+TEST(GaussianProcessErrorModelTest, UnitInputWeightsAreThePapersGpBitForBit) {
+  constexpr int kTicks = 80;
+  const ArmSignals x = MakeArmSignals(kTicks, 22);
+  GaussianProcessErrorModel::Params ones = ArmParams(20, 1, 1.0);
+  ones.input_weights = {1.0, 1.0, 1.0};
+  const ArmRecord a = RunArm(x, ArmModel(), ones, kTicks);
+  const ArmRecord b = RunArm(x, ArmModel(), ArmParams(20, 1, 1.0), kTicks);
+  for (int k = 0; k < kTicks; ++k) {
+    ASSERT_EQ(a.psi[k], b.psi[k]) << "tick " << k;
+    for (int j = 0; j < kArmJoints; ++j) ExpectSameTheta(a.theta[k][j], b.theta[k][j]);
+  }
+}
+
 /// Passes if constructing the block with `params` throws std::invalid_argument mentioning `parts`.
 ::testing::AssertionResult Rejects(
     const GaussianProcessErrorModel::Params& params, std::initializer_list<::idlearn::testing::MessagePart> parts,
@@ -744,6 +820,21 @@ TEST(GaussianProcessErrorModelTest, ConstructorErrorsNameTheParameterAndRange) {
   params.initial.length_scale = 1e4;
   EXPECT_TRUE(Rejects(params, {"initial", "bounds"}));
   EXPECT_TRUE(Rejects(SmallWindow(), {"model"}, nullptr));
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  for (double bad : {0.0, -1.0, 2e6, nan, inf}) {
+    params = SmallWindow();
+    params.input_weights.q = bad;
+    EXPECT_TRUE(Rejects(params, {"input_weights.q", "(0, 1e6]"}));
+    params = SmallWindow();
+    params.input_weights.qdot = bad;
+    EXPECT_TRUE(Rejects(params, {"input_weights.qdot", "(0, 1e6]"}));
+    params = SmallWindow();
+    params.input_weights.qdd = bad;
+    EXPECT_TRUE(Rejects(params, {"input_weights.qdd", "(0, 1e6]"}));
+  }
+  params = SmallWindow();
+  params.input_weights = {1e-9, 1.0, GaussianProcessErrorModel::kMaxInputWeight};
+  EXPECT_NO_THROW(GaussianProcessErrorModel(std::make_shared<DiagonalInertiaModel>(kInertia), params, kDt));
 }
 
 TEST(GaussianProcessErrorModelTest, PredictiveVarianceRatioIsTheDensePosteriorVarianceOverThePrior) {
