@@ -25,6 +25,7 @@
 #include "blocks/framework/simulator.h"
 #include "blocks/models/diagonal_inertia_model.h"
 #include "solvers/hyperparameter_update.h"
+#include "tests/allocation_counter.h"
 #include "tests/error_message_assertions.h"
 #include "tests/reference_gp_error_model.h"
 
@@ -765,6 +766,30 @@ TEST(GaussianProcessErrorModelTest, InputWeightsEqualInputsScaledByHand) {
   EXPECT_GT(by_weights.accepted, 0);
   EXPECT_NE(by_weights.psi.back(), unweighted.psi.back());  // the weights do change the GP
   EXPECT_GT(by_weights.psi.back().cwiseAbs().maxCoeff(), 0.01);
+}
+
+TEST(GaussianProcessErrorModelTest, WeightedTicksAllocateNothing) {
+  constexpr int kWarmUp = 30, kTicks = 50;  // the 20-point window is full and predicting before counting
+  GaussianProcessErrorModel::Params params = ArmParams(20, 1, 1.0);
+  params.input_weights = {3.0, 1.0, 0.3};
+  DiagramBuilder builder;
+  auto& source = builder.Add<ArmSource>("signals", MakeArmSignals(kWarmUp + kTicks + 1, 23));
+  auto& gp = builder.Add<GaussianProcessErrorModel>("gp", ArmModel(), params, kDt);
+  for (const char* port : {"q", "qdot", "qdd_desired", "qdd_actual", "tau"}) {
+    builder.Connect(source.output(port), gp.input(port));
+  }
+  const Diagram diagram = builder.Build();
+  Simulator simulator(diagram);
+  simulator.Initialize();
+  for (int k = 0; k < kWarmUp; ++k) simulator.Step();
+  std::int64_t allocations = 0;
+  {
+    idlearn::testing::ScopedAllocationCounter counter;
+    for (int k = 0; k < kTicks; ++k) simulator.Step();
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(gp.WindowCount(simulator.context()), params.window_size);
 }
 
 TEST(GaussianProcessErrorModelTest, UnitInputWeightsAreThePapersGpBitForBit) {

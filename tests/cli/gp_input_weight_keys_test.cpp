@@ -12,7 +12,6 @@
 #include "diagrams/cli/scenario_document.h"
 #include "diagrams/cli/scenario_file.h"
 #include "diagrams/config_error.h"
-#include "diagrams/kuka/kuka_config_schema.h"
 #include "diagrams/planar/planar_scenario.h"
 #include "tests/cli/idlearn_program_fixture.h"
 #include "tests/cli/planar_file_loading.h"
@@ -21,49 +20,48 @@
 namespace idlearn {
 namespace {
 
-PlanarConfig FirstPlanarRun(const std::vector<std::string>& overrides) {
-  return testing::PlanarRuns(testing::LoadPlanar("scenario: planar\n", "test.yaml", overrides)).at(0);
+/// The GP parameters of a planar (or KUKA) scenario document holding only its kind, with `overrides`.
+GaussianProcessErrorModel::Params PlanarGp(const std::vector<std::string>& overrides) {
+  return testing::LoadPlanar("scenario: planar\n", "test.yaml", overrides).base.gp;
 }
-
-KukaConfig FirstKukaRun(const std::vector<std::string>& overrides) {
-  const KukaScenarioFile file =
-      LoadKukaScenarioFile(ReadScenarioDocument("scenario: kuka\n", "k.yaml", overrides), "k.yaml");
-  return ExpandSweep(KukaConfigSchema(), file).at(0);
+GaussianProcessErrorModel::Params KukaGp(const std::vector<std::string>& overrides) {
+  return LoadKukaScenarioFile(ReadScenarioDocument("scenario: kuka\n", "k.yaml", overrides), "k.yaml").base.gp;
 }
 
 TEST(GpInputWeightKeysTest, ValuesReachTheGpAndTheDefaultIsThePapersGp) {
-  const GaussianProcessErrorModel::InputWeights planar = FirstPlanarRun({}).gp.input_weights;
+  const GaussianProcessErrorModel::InputWeights planar = PlanarGp({}).input_weights;
   EXPECT_EQ(planar.q, 1.0);
   EXPECT_EQ(planar.qdot, 1.0);
   EXPECT_EQ(planar.qdd, 1.0);
-  const GaussianProcessErrorModel::InputWeights kuka = FirstKukaRun({}).gp.input_weights;
+  const GaussianProcessErrorModel::InputWeights kuka = KukaGp({}).input_weights;
   EXPECT_EQ(kuka.q, 1.0);
   EXPECT_EQ(kuka.qdot, 1.0);
   EXPECT_EQ(kuka.qdd, 1.0);
   const GaussianProcessErrorModel::InputWeights set =
-      FirstPlanarRun({"gp.input_weight.q=2", "gp.input_weight.qdot=0.5", "gp.input_weight.qdd=1e-3"}).gp.input_weights;
+      PlanarGp({"gp.input_weight.q=2", "gp.input_weight.qdot=0.5", "gp.input_weight.qdd=1e-3"}).input_weights;
   EXPECT_EQ(set.q, 2.0);
   EXPECT_EQ(set.qdot, 0.5);
   EXPECT_EQ(set.qdd, 1e-3);
-  EXPECT_EQ(FirstKukaRun({"gp.input_weight.qdd=1e6"}).gp.input_weights.qdd, 1e6);
+  EXPECT_EQ(KukaGp({"gp.input_weight.qdd=1e6"}).input_weights.qdd, 1e6);
 }
 
 TEST(GpInputWeightKeysTest, BadValuesAreRefusedNamingTheKeyAndTheRange) {
   for (const char* group : {"q", "qdot", "qdd"}) {
     const std::string key = std::string("gp.input_weight.") + group;
     for (const char* bad : {"0", "-1", "1.5e6", ".inf", ".nan"}) {
-      EXPECT_TRUE(testing::ThrowsWithMessage<ConfigError>([&] { FirstPlanarRun({key + "=" + bad}); },
-                                                          {key.c_str(), "(0, 1e+06]"}))
+      EXPECT_TRUE(
+          testing::ThrowsWithMessage<ConfigError>([&] { PlanarGp({key + "=" + bad}); }, {key.c_str(), "(0, 1e+06]"}))
           << key << "=" << bad;
-      EXPECT_TRUE(testing::ThrowsWithMessage<ConfigError>([&] { FirstKukaRun({key + "=" + bad}); },
-                                                          {key.c_str(), "(0, 1e+06]"}))
+      EXPECT_TRUE(
+          testing::ThrowsWithMessage<ConfigError>([&] { KukaGp({key + "=" + bad}); }, {key.c_str(), "(0, 1e+06]"}))
           << key << "=" << bad;
     }
   }
 }
 
 TEST(GpInputWeightKeysTest, UnitWeightsChangeNothingAndOtherWeightsChangeTheGp) {
-  PlanarConfig config = FirstPlanarRun({"duration_sec=1", "variant=GP+CONST"});
+  PlanarConfig config =
+      testing::LoadPlanar("scenario: planar\n", "test.yaml", {"duration_sec=1", "variant=GP+CONST"}).base;
   const PlanarRunResult plain = PlanarScenario(config).Run();
   config.gp.input_weights = {1.0, 1.0, 1.0};
   const PlanarRunResult ones = PlanarScenario(config).Run();
