@@ -12,11 +12,11 @@
 #include "blocks/adder.h"
 #include "blocks/framework/diagram_builder.h"
 #include "blocks/framework/logged_simulation.h"
-#include "blocks/learning_rate_schedule.h"
 #include "blocks/noise_injector.h"
 #include "blocks/rbd_feedforward.h"
 #include "diagrams/divergence_watch.h"
 #include "diagrams/kuka/kuka_policies.h"
+#include "diagrams/learning_rate_schedule_wiring.h"
 #include "diagrams/measured_positions.h"
 #include "diagrams/motion_estimator_choice.h"
 #include "diagrams/rejected_sample_ticks.h"
@@ -130,12 +130,8 @@ KukaScenario::KukaScenario(const KukaConfig& config) : config_(config) {
   }
   if (scheduled) {
     // Added last, so that no block's noise stream changes: the runs compare with the fixed rates seed by seed.
-    auto& schedule = builder.Add<LearningRateSchedule>("learning_rate_schedule", n,
-                                                       config.learning_rate_schedule.params, dt, use_gp);
-    builder.Connect(sequencer.output("qdd_desired"), schedule.input("qdd_desired"));
-    builder.Connect(acceleration_noise.output("corrupted"), schedule.input("qdd_actual"));
-    if (use_gp) builder.Connect(gp_->output("predictive_variance_ratio"), schedule.input("predictive_variance_ratio"));
-    builder.Connect(schedule.output("learning_rate"), offset_->input("learning_rate"));
+    AddLearningRateSchedule(builder, n, config.learning_rate_schedule.params, dt, sequencer.output("qdd_desired"),
+                            acceleration_noise.output("corrupted"), use_gp ? gp_ : nullptr, *offset_);
   }
   builder.Connect(torque.output("sum"), torque_noise.input("signal"));
   builder.Connect(torque_noise.output("corrupted"), plant.input("tau"));

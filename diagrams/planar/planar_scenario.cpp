@@ -9,11 +9,11 @@
 #include "blocks/adder.h"
 #include "blocks/framework/diagram_builder.h"
 #include "blocks/framework/logged_simulation.h"
-#include "blocks/learning_rate_schedule.h"
 #include "blocks/models/diagonal_inertia_model.h"
 #include "blocks/rbd_feedforward.h"
 #include "blocks/tracking_policy.h"
 #include "diagrams/divergence_watch.h"
+#include "diagrams/learning_rate_schedule_wiring.h"
 #include "diagrams/measured_positions.h"
 #include "diagrams/motion_estimator_choice.h"
 #include "diagrams/rejected_sample_ticks.h"
@@ -83,12 +83,8 @@ PlanarScenario::PlanarScenario(const PlanarConfig& config) : config_(config) {
   }
   if (scheduled) {
     // Added last, so that no block's noise stream changes: the runs compare with the fixed rates seed by seed.
-    auto& schedule = builder.Add<LearningRateSchedule>("learning_rate_schedule", kJoints,
-                                                       config.learning_rate_schedule.params, dt, use_gp);
-    builder.Connect(policy.output("qdd_desired"), schedule.input("qdd_desired"));
-    builder.Connect(estimator.output("qdd_actual"), schedule.input("qdd_actual"));
-    if (use_gp) builder.Connect(gp_->output("predictive_variance_ratio"), schedule.input("predictive_variance_ratio"));
-    builder.Connect(schedule.output("learning_rate"), offset_->input("learning_rate"));
+    AddLearningRateSchedule(builder, kJoints, config.learning_rate_schedule.params, dt, policy.output("qdd_desired"),
+                            estimator.output("qdd_actual"), use_gp ? gp_ : nullptr, *offset_);
   }
   builder.Connect(torque.output("sum"), plant.input("tau"));
 
