@@ -148,6 +148,9 @@ GaussianProcessErrorModel::GaussianProcessErrorModel(std::shared_ptr<const Inver
   previous_q_ = DeclareDiscreteState("previous_q", Eigen::VectorXd::Zero(j));
   previous_qdot_ = DeclareDiscreteState("previous_qdot", Eigen::VectorXd::Zero(j));
   previous_tau_ = DeclareDiscreteState("previous_tau", Eigen::VectorXd::Zero(j));
+  if (params_.target == Target::kDesiredAcceleration) {
+    previous_qdd_desired_ = DeclareDiscreteState("previous_qdd_desired", Eigen::VectorXd::Zero(j));
+  }
   rejected_samples_ = DeclareDiscreteState("rejected_samples", Eigen::VectorXd::Zero(1));
   untrusted_samples_ = DeclareDiscreteState("untrusted_samples", Eigen::VectorXd::Zero(1));
   jitter_recoveries_ = DeclareDiscreteState("jitter_recoveries", Eigen::VectorXd::Zero(1));
@@ -233,10 +236,13 @@ void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValu
     const auto q = context.discrete_state(previous_q_);
     const auto qdot = context.discrete_state(previous_qdot_);
     const auto tau = context.discrete_state(previous_tau_);
-    const auto qdd_actual = context.input(qdd_actual_);
-    ws.point << q, qdot, qdd_actual;
+    // The point's acceleration: the measured one of the previous tick (the paper's), or its desired one.
+    const auto acceleration = params_.target == Target::kDesiredAcceleration
+                                  ? context.discrete_state(previous_qdd_desired_)
+                                  : context.input(qdd_actual_);
+    ws.point << q, qdot, acceleration;
     WeightInput(ws.point);
-    model_->CalcTorque(q, qdot, qdd_actual, ws.model_torque, ws.model.get());
+    model_->CalcTorque(q, qdot, acceleration, ws.model_torque, ws.model.get());
     ws.target = tau - ws.model_torque;
     if (ws.point.allFinite() && ws.target.allFinite()) {
       const int slot = static_cast<int>(next_slot);
@@ -306,6 +312,7 @@ void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValu
   next.get(previous_q_) = context.input(q_);
   next.get(previous_qdot_) = context.input(qdot_);
   next.get(previous_tau_) = context.input(tau_);
+  if (params_.target == Target::kDesiredAcceleration) next.get(previous_qdd_desired_) = context.input(qdd_desired_);
   next.get(has_previous_)[0] = 1.0;
 }
 

@@ -30,6 +30,15 @@ namespace idlearn {
 /// hyperparameter step and refits; the output at tick k predicts with the model fitted at tick k-1,
 /// whose newest point is from tick k-2.
 ///
+/// Target (Params::target, an option beyond the paper): with kDesiredAcceleration the point of tick k-1 is
+///   x = (q, qdot, qdd_d) (3 J inputs),   y = tau - tau_rbd(q, qdot, qdd_d),
+/// the desired acceleration of that tick (held in the state) instead of the measured one. In a diagram where
+/// tau = tau_rbd(q, qdot, qdd_d) + w + Psi, y is the correction w + Psi the controller applied: the GP
+/// learns the correction as a function of the state and the desired acceleration, the quantity it is
+/// queried with, and the noisy measured acceleration enters neither its inputs nor its targets (only the
+/// offset adapter's step, through w). "qdd_actual" is then not read (its non-finite values are not
+/// rejected samples).
+///
 /// Trusted samples only (Params::reads_sample_trusted, off by default): adds the input "sample_trusted"
 /// (1 value, e.g. MeasurementGate's output of that name), read by the update together with "qdd_actual"
 /// of the same tick. When it is not > 0.5 (0, or NaN) the update forms no point: nothing is added, the
@@ -70,6 +79,12 @@ class GaussianProcessErrorModel final : public Block {
   };
   static constexpr double kMaxInputWeight = 1e6;
 
+  /// Which acceleration a training point pairs with the torque it was commanded with (see the class comment).
+  enum class Target {
+    kMeasuredAcceleration,  ///< x = (q, qdot, qdd_a), y = tau - tau_rbd(q, qdot, qdd_a): the paper's
+    kDesiredAcceleration,   ///< x = (q, qdot, qdd_d), y = tau - tau_rbd(q, qdot, qdd_d): the applied correction
+  };
+
   /// Configuration; ranges are checked by the constructor.
   struct Params {
     int window_size = 50;                          ///< N >= 2 points
@@ -92,6 +107,8 @@ class GaussianProcessErrorModel final : public Block {
     bool computes_predictive_variance = false;
     /// Per-group input weights (all 1: the paper's GP; see the class comment).
     InputWeights input_weights;
+    /// The training points' acceleration and target (kMeasuredAcceleration: the paper's).
+    Target target = Target::kMeasuredAcceleration;
   };
   static constexpr int kMaxHyperparameterPeriodTicks = 1000000;
 
@@ -146,6 +163,7 @@ class GaussianProcessErrorModel final : public Block {
   DiscreteStateIndex psi_;                                        // J
   DiscreteStateIndex has_previous_;                               // 1 once a tick has been stored below
   DiscreteStateIndex previous_q_, previous_qdot_, previous_tau_;  // the previous tick's inputs (J each)
+  DiscreteStateIndex previous_qdd_desired_;                       // Target::kDesiredAcceleration only
   DiscreteStateIndex rejected_samples_;                           // non-finite points not ingested
   DiscreteStateIndex untrusted_samples_;                          // ticks not learned from: "sample_trusted" <= 0.5
   DiscreteStateIndex jitter_recoveries_;

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 #include "blocks/framework/worker_pool.h"
@@ -93,7 +94,27 @@ void AddGaussianProcessKeys(ConfigSchema<Config>& schema,
             [gp](Config& c) -> double& { return gp(c).input_weights.qdot; })
       .Real("gp.input_weight.qdd", weight,
             "weight w_qdd of qdd in the GP's input (1 = the paper's GP) [s^2 / m or s^2 / rad]",
-            [gp](Config& c) -> double& { return gp(c).input_weights.qdd; });
+            [gp](Config& c) -> double& { return gp(c).input_weights.qdd; })
+      .Choice(
+          "gp.target", "measured_acceleration, desired_acceleration",
+          "the GP's training pairs: at (q, qdot, qdd_a), tau - tau_rbd(qdd_a) (the paper's), or at (q, qdot, qdd_d), "
+          "tau - tau_rbd(qdd_d) = the applied correction w + Psi",
+          [gp](Config& c, const std::string& v) {
+            if (v == "measured_acceleration") {
+              gp(c).target = GaussianProcessErrorModel::Target::kMeasuredAcceleration;
+            } else if (v == "desired_acceleration") {
+              gp(c).target = GaussianProcessErrorModel::Target::kDesiredAcceleration;
+            } else {
+              throw std::invalid_argument("unknown GP target '" + v +
+                                          "'; allowed: measured_acceleration, desired_acceleration");
+            }
+          },
+          [gp](const Config& c) {
+            Config copy = c;
+            return std::string(gp(copy).target == GaussianProcessErrorModel::Target::kDesiredAcceleration
+                                   ? "desired_acceleration"
+                                   : "measured_acceleration");
+          });
   schema.CrossCheck([gp](const Config& c, const std::string& source) {
     Config copy = c;
     CheckGaussianProcessKeys(gp(copy), source);

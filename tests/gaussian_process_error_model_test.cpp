@@ -768,6 +768,32 @@ TEST(GaussianProcessErrorModelTest, InputWeightsEqualInputsScaledByHand) {
   EXPECT_GT(by_weights.psi.back().cwiseAbs().maxCoeff(), 0.01);
 }
 
+TEST(GaussianProcessErrorModelTest, DesiredAccelerationTargetIsThePapersGpFedThePreviousDesiredAcceleration) {
+  // Target::kDesiredAcceleration pairs tick k-1's torque with its desired acceleration. The paper's block
+  // reads "qdd_actual" at tick k as tick k-1's acceleration, so feeding it qdd_desired delayed by one tick
+  // must give the same GP to the bit; the measured accelerations themselves (NaN here) are then not read.
+  constexpr int kTicks = 100;
+  const ArmSignals x = MakeArmSignals(kTicks, 24);
+  ArmSignals delayed = x;
+  delayed.qdd_actual.col(0).setZero();  // not read: there is no previous tick
+  delayed.qdd_actual.rightCols(kTicks - 1) = x.qdd_desired.leftCols(kTicks - 1);
+  ArmSignals unmeasured = x;
+  unmeasured.qdd_actual.setConstant(std::numeric_limits<double>::quiet_NaN());
+  GaussianProcessErrorModel::Params desired = ArmParams(20, 2, 1.0);
+  desired.target = GaussianProcessErrorModel::Target::kDesiredAcceleration;
+  const ArmRecord by_target = RunArm(unmeasured, ArmModel(), desired, kTicks);
+  const ArmRecord by_delay = RunArm(delayed, ArmModel(), ArmParams(20, 2, 1.0), kTicks);
+  const ArmRecord measured = RunArm(x, ArmModel(), ArmParams(20, 2, 1.0), kTicks);
+  for (int k = 0; k < kTicks; ++k) {
+    ASSERT_EQ(by_target.psi[k], by_delay.psi[k]) << "tick " << k;
+    for (int j = 0; j < kArmJoints; ++j) ExpectSameTheta(by_target.theta[k][j], by_delay.theta[k][j]);
+  }
+  EXPECT_EQ(by_target.accepted, by_delay.accepted);
+  EXPECT_GT(by_target.accepted, 0);
+  EXPECT_NE(by_target.psi.back(), measured.psi.back());  // the target does change the GP
+  EXPECT_GT(by_target.psi.back().cwiseAbs().maxCoeff(), 0.01);
+}
+
 TEST(GaussianProcessErrorModelTest, WeightedTicksAllocateNothing) {
   constexpr int kWarmUp = 30, kTicks = 50;  // the 20-point window is full and predicting before counting
   GaussianProcessErrorModel::Params params = ArmParams(20, 1, 1.0);
