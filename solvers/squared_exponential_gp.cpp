@@ -6,11 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "solvers/factor_update_kernels.h"
 #include "solvers/kernel_exp.h"
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace idlearn {
 namespace {
@@ -61,42 +58,6 @@ bool FactorIsWellConditioned(const Eigen::Ref<const Eigen::MatrixXd>& factor) {
     largest = std::max(largest, factor(j, j));
   }
   return smallest >= kMinFactorDiagonalRatio * largest;
-}
-
-/// The cosine, sine and 1 / cosine of one rotation of the factor update.
-struct PlaneRotation {
-  double cos;
-  double sin;
-  double inverse_cos;
-};
-
-/// One column of the factor update's sweep: for each of the `count` entries below the diagonal,
-/// u = (l_i + s_u w_i) / c_u, w_i = c_u w_i - s_u u (the Givens update by w), then
-/// l_i = (u - s_d d_i) / c_d, d_i = c_d d_i - s_d l_i (the hyperbolic downdate by d). Two entries at a time
-/// with SSE2 where available: the same operations entry by entry, so the same bits as the scalar loop.
-void RotateBelowDiagonal(double* column, double* w, double* d, Eigen::Index count, const PlaneRotation& update,
-                         const PlaneRotation& downdate) {
-  Eigen::Index i = 0;
-#if defined(__SSE2__)
-  const __m128d cu = _mm_set1_pd(update.cos), su = _mm_set1_pd(update.sin), icu = _mm_set1_pd(update.inverse_cos);
-  const __m128d cd = _mm_set1_pd(downdate.cos), sd = _mm_set1_pd(downdate.sin), icd = _mm_set1_pd(downdate.inverse_cos);
-  for (; i + 2 <= count; i += 2) {
-    const __m128d wi = _mm_loadu_pd(w + i);
-    const __m128d di = _mm_loadu_pd(d + i);
-    const __m128d after_update = _mm_mul_pd(_mm_add_pd(_mm_loadu_pd(column + i), _mm_mul_pd(su, wi)), icu);
-    _mm_storeu_pd(w + i, _mm_sub_pd(_mm_mul_pd(cu, wi), _mm_mul_pd(su, after_update)));
-    const __m128d after_downdate = _mm_mul_pd(_mm_sub_pd(after_update, _mm_mul_pd(sd, di)), icd);
-    _mm_storeu_pd(d + i, _mm_sub_pd(_mm_mul_pd(cd, di), _mm_mul_pd(sd, after_downdate)));
-    _mm_storeu_pd(column + i, after_downdate);
-  }
-#endif
-  for (; i < count; ++i) {
-    const double after_update = (column[i] + update.sin * w[i]) * update.inverse_cos;
-    w[i] = update.cos * w[i] - update.sin * after_update;
-    const double after_downdate = (after_update - downdate.sin * d[i]) * downdate.inverse_cos;
-    d[i] = downdate.cos * d[i] - downdate.sin * after_downdate;
-    column[i] = after_downdate;
-  }
 }
 
 /// log p(y | X, theta) = -y^T alpha / 2 - sum_i log L_ii - n log(2 pi) / 2 from y^T alpha and the factor L.
@@ -302,7 +263,7 @@ double SquaredExponentialGp::FactorRow(Eigen::Index s, FitSlot& slot) {
   const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
   auto row = scratch_.head(s);
   for (Eigen::Index c = 0; c < s; ++c) row(c) = signal_variance * slot.kernel_exp(s, c);
-  slot.factor.topLeftCorner(s, s).triangularView<Eigen::Lower>().solveInPlace(row);
+  SolveLower(slot.factor.data(), slot.factor.outerStride(), s, row.data());  // row = L_AA^-1 k_s
   slot.factor.row(s).head(s) = row.transpose();
   return signal_variance * slot.kernel_exp(s, s) + slot.theta.noise_std * slot.theta.noise_std - row.squaredNorm();
 }
@@ -330,17 +291,27 @@ bool SquaredExponentialGp::UpdateFactorForChangedPoint(Eigen::Index n, Eigen::In
   const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
   auto v = factor.col(s).segment(s + 1, below);
   v = signal_variance * slot.kernel_exp.col(s).segment(s + 1, below);
-  v.noalias() -= factor.block(s + 1, 0, below, s) * scratch_.head(s);
-  v *= 1.0 / diagonal;
+  const auto left = factor.block(s + 1, 0, below, s);  // L_BA, unchanged
   auto forward = slot.forward.head(n);
   if (targets != nullptr) {
     // z_s from the new row s (still in scratch_), then the right-hand side of rows > s less the columns
-    // <= s; the sweep below finishes the substitution column by column.
+    // <= s; the sweep below finishes the substitution column by column. v and that right-hand side take
+    // their products with L_BA in one pass over it (Eigen's summation order, so the same bits).
     forward(s) = (targets[s] - scratch_.head(s).dot(forward.head(s))) / diagonal;
     auto rest = forward.segment(s + 1, below);
     rest = Eigen::Map<const Eigen::VectorXd>(targets + s + 1, below);
-    rest.noalias() -= factor.block(s + 1, 0, below, s) * forward.head(s);
+    if (below > 1) {
+      SubtractTwoProducts(left.data(), left.outerStride(), below, s, scratch_.data(), forward.data(), v.data(),
+                          rest.data());
+    } else {  // Eigen computes a one-row product as a dot product
+      v.noalias() -= left * scratch_.head(s);
+      rest.noalias() -= left * forward.head(s);
+    }
+    v *= 1.0 / diagonal;
     rest -= forward(s) * v;
+  } else {
+    v.noalias() -= left * scratch_.head(s);
+    v *= 1.0 / diagonal;
   }
   // One sweep over the columns of L_BB: a rank-1 update by w (Givens) then a downdate by v (hyperbolic).
   // v is copied: column s must keep it.
@@ -357,13 +328,17 @@ bool SquaredExponentialGp::UpdateFactorForChangedPoint(Eigen::Index n, Eigen::In
     const double cos_downdate = downdated / updated, sin_downdate = d(k) / updated;
     factor(c, c) = downdated;
     const double inverse_cos_update = 1.0 / cos_update, inverse_cos_downdate = 1.0 / cos_downdate;
-    RotateBelowDiagonal(factor.col(c).data() + c + 1, w.data() + k + 1, d.data() + k + 1, below - k - 1,
-                        PlaneRotation{cos_update, sin_update, inverse_cos_update},
-                        PlaneRotation{cos_downdate, sin_downdate, inverse_cos_downdate});
-    if (targets != nullptr) {  // column c is final: its step of the forward substitution
+    // With targets, each entry of column c takes its step of the forward substitution as soon as it is final.
+    double* forward_below = nullptr;
+    if (targets != nullptr) {
       forward(c) /= downdated;
-      forward.segment(c + 1, below - k - 1) -= forward(c) * factor.col(c).segment(c + 1, below - k - 1);
+      forward_below = forward.data() + c + 1;
     }
+    RotateBelowDiagonal(factor.col(c).data() + c + 1, w.data() + k + 1, d.data() + k + 1, forward_below,
+                        targets != nullptr ? forward(c) : 0.0, below - k - 1,
+                        PlaneRotation{cos_update, sin_update, inverse_cos_update},
+                        PlaneRotation{cos_downdate, sin_downdate, inverse_cos_downdate},
+                        c + 1 < n ? factor.col(c + 1).data() + c + 1 : nullptr);
   }
   return true;
 }
@@ -433,10 +408,9 @@ bool SquaredExponentialGp::FinishFit(const Eigen::Ref<const Eigen::VectorXd>& ta
 bool SquaredExponentialGp::FinishFitFromForward(const Eigen::Ref<const Eigen::VectorXd>& targets, double jitter,
                                                 FitSlot& slot) {
   const Eigen::Index n = targets.size();
-  const auto factor = slot.factor.topLeftCorner(n, n);
   auto alpha = slot.alpha.head(n);
   alpha = slot.forward.head(n);
-  factor.triangularView<Eigen::Lower>().transpose().solveInPlace(alpha);
+  SolveTransposedLower(slot.factor.data(), slot.factor.outerStride(), n, alpha.data());  // alpha = L^-T z
   const double data_fit = targets.dot(alpha);
   // The log likelihood is finite exactly when y^T alpha is: the factor's diagonal is positive and finite.
   if (!std::isfinite(data_fit)) return false;

@@ -1,0 +1,59 @@
+#pragma once
+/// @file
+/// The inner loops of SquaredExponentialGp's O(n^2) Cholesky factor update, vectorised with SSE2 (the
+/// default build) and, where the CPU has it, with AVX2 chosen at run time. Both paths do the same IEEE
+/// operations per entry in the same order (no fused multiply-add, no reordered sums), so they return the
+/// same bits as each other and as the scalar loops and Eigen expressions they replace.
+
+#include <cstddef>
+
+namespace idlearn {
+
+/// The cosine, sine and 1 / cosine of one rotation of the factor update.
+struct PlaneRotation {
+  double cos;
+  double sin;
+  double inverse_cos;
+};
+
+/// Which instruction set a kernel uses: kAuto picks AVX2 if the CPU supports it (checked once), else SSE2.
+/// The explicit choices exist for tests; kAvx2 falls back to kBaseline where AVX2 is unavailable.
+enum class FactorKernelIsa { kAuto, kBaseline, kAvx2 };
+
+/// True if kAuto runs the AVX2 versions on this CPU.
+bool FactorKernelsUseAvx2();
+
+/// One column of the factor update's sweep, for each of the `count` entries i below the diagonal:
+/// u = (l_i + s_u w_i) / c_u, w_i = c_u w_i - s_u u (the Givens update by w), then
+/// l_i = (u - s_d d_i) / c_d, d_i = c_d d_i - s_d l_i (the hyperbolic downdate by d); with `forward` not
+/// null, also forward_i -= forward_pivot * l_i (the column's step of the forward substitution z = L^-1 y).
+/// `next` (may be null) is prefetched alongside (count entries): the next column's entries, so that the
+/// sweep's stream from memory overlaps its arithmetic.
+void RotateBelowDiagonal(double* column, double* w, double* d, double* forward, double forward_pivot,
+                         std::ptrdiff_t count, const PlaneRotation& update, const PlaneRotation& downdate,
+                         const double* next, FactorKernelIsa isa = FactorKernelIsa::kAuto);
+
+/// u -= A x and v -= A y for the column-major `rows` x `cols` matrix A (column stride `stride` >= rows), A
+/// read once. Each entry is summed as Eigen 3.4's matrix-vector product `u.noalias() -= A * x` sums it
+/// (columns in blocks of `cols` if cols < 128, else 16 if stride * 8 < 32000, else 4; each block's products
+/// summed in column order from 0, then subtracted), so both results are bitwise those of two Eigen products
+/// when rows > 1 (Eigen computes a single row as a dot product; callers keep Eigen for that case).
+void SubtractTwoProducts(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
+                         const double* x, const double* y, double* u, double* v,
+                         FactorKernelIsa isa = FactorKernelIsa::kAuto);
+
+/// Solves L x = b in place (b given in x) for the lower triangle of the column-major n x n factor L (column
+/// stride `stride`), with the operations and order of Eigen 3.4's `L.triangularView<Eigen::Lower>().solveInPlace(x)`
+/// (panels of 8 columns: within a panel column by column, below it each row's products summed from the
+/// panel's first column, then subtracted), so the same bits; each panel prefetches the next one's columns.
+void SolveLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t n, double* x,
+                FactorKernelIsa isa = FactorKernelIsa::kAuto);
+
+/// Solves L^T x = b in place (b given in x) for the lower triangle of the column-major n x n factor L (column
+/// stride `stride`), with the operations and order of Eigen 3.4's
+/// `L.triangularView<Eigen::Lower>().transpose().solveInPlace(x)` (panels of 8 rows from the last; each
+/// row's product with the solved entries in two lanes, then their sum), so the same bits; each panel
+/// prefetches the next one's columns so that reading L from memory overlaps the arithmetic.
+void SolveTransposedLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t n, double* x);
+
+}  // namespace idlearn

@@ -1,0 +1,129 @@
+#include "solvers/factor_update_kernels.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cstring>
+#include <random>
+#include <vector>
+
+namespace idlearn {
+namespace {
+
+Eigen::VectorXd RandomVector(Eigen::Index n, std::mt19937& rng) {
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  Eigen::VectorXd v(n);
+  for (Eigen::Index i = 0; i < n; ++i) v(i) = uniform(rng);
+  return v;
+}
+
+bool SameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+}
+
+// The sweep's step written out one entry at a time, as the factor update computed it before the kernels.
+void ScalarRotate(Eigen::VectorXd& column, Eigen::VectorXd& w, Eigen::VectorXd& d, Eigen::VectorXd* forward,
+                  double forward_pivot, const PlaneRotation& u, const PlaneRotation& g) {
+  for (Eigen::Index i = 0; i < column.size(); ++i) {
+    const double after_update = (column(i) + u.sin * w(i)) * u.inverse_cos;
+    w(i) = u.cos * w(i) - u.sin * after_update;
+    const double after_downdate = (after_update - g.sin * d(i)) * g.inverse_cos;
+    d(i) = g.cos * d(i) - g.sin * after_downdate;
+    column(i) = after_downdate;
+  }
+  if (forward != nullptr) *forward -= forward_pivot * column;
+}
+
+TEST(FactorUpdateKernelsTest, RotationMatchesTheScalarLoopBitwiseOnEveryPath) {
+  std::mt19937 rng(7);
+  const PlaneRotation update{0.8, 0.6, 1.0 / 0.8};
+  const PlaneRotation downdate{0.9, 0.3, 1.0 / 0.9};
+  for (const Eigen::Index count : {0, 1, 2, 3, 4, 5, 7, 8, 9, 31, 64, 257}) {
+    const Eigen::VectorXd column = RandomVector(count, rng), w = RandomVector(count, rng), d = RandomVector(count, rng);
+    const Eigen::VectorXd forward = RandomVector(count, rng), next = RandomVector(count, rng);
+    for (const bool with_forward : {false, true}) {
+      Eigen::VectorXd ref_column = column, ref_w = w, ref_d = d, ref_forward = forward;
+      ScalarRotate(ref_column, ref_w, ref_d, with_forward ? &ref_forward : nullptr, 0.37, update, downdate);
+      for (const FactorKernelIsa isa : {FactorKernelIsa::kAuto, FactorKernelIsa::kBaseline, FactorKernelIsa::kAvx2}) {
+        Eigen::VectorXd c = column, ww = w, dd = d, f = forward;
+        RotateBelowDiagonal(c.data(), ww.data(), dd.data(), with_forward ? f.data() : nullptr, 0.37, count, update,
+                            downdate, count > 0 ? next.data() : nullptr, isa);
+        EXPECT_TRUE(SameBits(c, ref_column)) << "count " << count;
+        EXPECT_TRUE(SameBits(ww, ref_w)) << "count " << count;
+        EXPECT_TRUE(SameBits(dd, ref_d)) << "count " << count;
+        EXPECT_TRUE(SameBits(f, ref_forward)) << "count " << count;
+      }
+    }
+  }
+}
+
+TEST(FactorUpdateKernelsTest, TwoProductsMatchEigensProductsBitwise) {
+  std::mt19937 rng(11);
+  // Column counts below and above Eigen's blocking threshold (128), strides on both sides of 4000 doubles.
+  for (const Eigen::Index stride : {700, 5000}) {
+    for (const Eigen::Index cols : {0, 1, 2, 15, 16, 17, 127, 128, 129, 300}) {
+      for (const Eigen::Index rows : {2, 3, 7, 8, 9, 17, 64, 301}) {
+        if (rows > stride) continue;
+        Eigen::MatrixXd storage(stride, cols);
+        for (Eigen::Index j = 0; j < cols; ++j) storage.col(j) = RandomVector(stride, rng);
+        const auto a = storage.topRows(rows);
+        const Eigen::VectorXd x = RandomVector(cols, rng), y = RandomVector(cols, rng);
+        const Eigen::VectorXd u0 = RandomVector(rows, rng), v0 = RandomVector(rows, rng);
+        Eigen::VectorXd ref_u = u0, ref_v = v0;
+        ref_u.noalias() -= a * x;
+        ref_v.noalias() -= a * y;
+        for (const FactorKernelIsa isa : {FactorKernelIsa::kAuto, FactorKernelIsa::kBaseline, FactorKernelIsa::kAvx2}) {
+          Eigen::VectorXd u = u0, v = v0;
+          SubtractTwoProducts(a.data(), stride, rows, cols, x.data(), y.data(), u.data(), v.data(), isa);
+          EXPECT_TRUE(SameBits(u, ref_u)) << "stride " << stride << " cols " << cols << " rows " << rows;
+          EXPECT_TRUE(SameBits(v, ref_v)) << "stride " << stride << " cols " << cols << " rows " << rows;
+        }
+      }
+    }
+  }
+}
+
+TEST(FactorUpdateKernelsTest, LowerSolveMatchesEigensSolveBitwiseOnEveryPath) {
+  std::mt19937 rng(17);
+  for (const Eigen::Index stride : {301, 5000}) {
+    for (const Eigen::Index n : {1, 2, 3, 7, 8, 9, 15, 16, 17, 23, 63, 64, 65, 300}) {
+      if (n > stride) continue;
+      Eigen::MatrixXd storage(stride, n);
+      for (Eigen::Index j = 0; j < n; ++j) storage.col(j) = RandomVector(stride, rng);
+      for (Eigen::Index j = 0; j < n; ++j) storage(j, j) = 1.5 + storage(j, j);
+      const auto factor = storage.topRows(n);
+      Eigen::VectorXd b = RandomVector(n, rng);
+      b(0) = 0.0;  // Eigen skips the column of a zero entry
+      Eigen::VectorXd reference = b;
+      factor.triangularView<Eigen::Lower>().solveInPlace(reference);
+      for (const FactorKernelIsa isa : {FactorKernelIsa::kAuto, FactorKernelIsa::kBaseline, FactorKernelIsa::kAvx2}) {
+        Eigen::VectorXd x = b;
+        SolveLower(storage.data(), stride, n, x.data(), isa);
+        EXPECT_TRUE(SameBits(x, reference)) << "stride " << stride << " n " << n;
+      }
+    }
+  }
+}
+
+TEST(FactorUpdateKernelsTest, TransposedSolveMatchesEigensSolveBitwise) {
+  std::mt19937 rng(13);
+  for (const Eigen::Index stride : {301, 5000}) {
+    for (const Eigen::Index n : {1, 2, 3, 7, 8, 9, 15, 16, 17, 63, 64, 65, 300}) {
+      if (n > stride) continue;
+      Eigen::MatrixXd storage(stride, n);
+      for (Eigen::Index j = 0; j < n; ++j) storage.col(j) = RandomVector(stride, rng);
+      for (Eigen::Index j = 0; j < n; ++j) storage(j, j) = 1.5 + storage(j, j);  // a well-conditioned factor
+      const auto factor = storage.topRows(n);
+      Eigen::VectorXd b = RandomVector(n, rng);
+      b(n / 2) = 0.0;  // Eigen skips the division of a zero entry
+      Eigen::VectorXd reference = b;
+      factor.triangularView<Eigen::Lower>().transpose().solveInPlace(reference);
+      Eigen::VectorXd x = b;
+      SolveTransposedLower(storage.data(), stride, n, x.data());
+      EXPECT_TRUE(SameBits(x, reference)) << "stride " << stride << " n " << n;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace idlearn
