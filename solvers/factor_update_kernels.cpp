@@ -1,228 +1,200 @@
 #include "solvers/factor_update_kernels.h"
 
 #include <Eigen/Core>
+#include <cstring>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #include <xmmintrin.h>
 #endif
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <immintrin.h>
 #define IDLEARN_FACTOR_KERNELS_AVX2 1
 #endif
 
 namespace idlearn {
 namespace {
 
-/// The sweep's scalar step for entry i (the tail of the vector loops and the path without SSE2).
-template <bool kForward>
-inline void RotateEntry(double* column, double* w, double* d, double* forward, double forward_pivot, std::ptrdiff_t i,
-                        const PlaneRotation& update, const PlaneRotation& downdate) {
-  const double after_update = (column[i] + update.sin * w[i]) * update.inverse_cos;
-  w[i] = update.cos * w[i] - update.sin * after_update;
-  const double after_downdate = (after_update - downdate.sin * d[i]) * downdate.inverse_cos;
-  d[i] = downdate.cos * d[i] - downdate.sin * after_downdate;
-  column[i] = after_downdate;
-  if (kForward) forward[i] -= forward_pivot * after_downdate;
+// The kernels are written once over GCC/Clang vector types of 2 (SSE2) and 4 (AVX2) doubles; the AVX2
+// entry points (target "avx2", which enables no FMA) inline the same templates at 4 lanes. Each lane does
+// the scalar loop's operations in its order, so every width gives the scalar loop's bits.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // 32-byte vectors in default-target helpers: always inlined
+typedef double Lanes2 __attribute__((vector_size(16)));
+typedef double Lanes4 __attribute__((vector_size(32)));
+
+template <typename V>
+constexpr std::ptrdiff_t kLanes = static_cast<std::ptrdiff_t>(sizeof(V) / sizeof(double));
+constexpr std::ptrdiff_t kPanel = 8;        // EIGEN_TUNE_TRIANGULAR_PANEL_WIDTH
+constexpr std::ptrdiff_t kLineDoubles = 8;  // one 64-byte cache line
+
+template <typename V>
+__attribute__((always_inline)) inline V Load(const double* p) {
+  V v;
+  std::memcpy(&v, p, sizeof(V));
+  return v;
+}
+template <typename V>
+__attribute__((always_inline)) inline void Store(double* p, V v) {
+  std::memcpy(p, &v, sizeof(V));
+}
+template <typename V>
+__attribute__((always_inline)) inline V Splat(double x) {
+  V v;
+  for (std::ptrdiff_t k = 0; k < kLanes<V>; ++k) v[k] = x;
+  return v;
 }
 
-template <bool kForward>
-void RotateBaseline(double* column, double* w, double* d, double* forward, double forward_pivot, std::ptrdiff_t count,
-                    const PlaneRotation& update, const PlaneRotation& downdate, const double* next) {
+/// The rotation sweep's step (see RotateBelowDiagonal) for the lanes of V at offset i.
+template <typename V, bool kForward>
+__attribute__((always_inline)) inline void RotateStep(double* column, double* w, double* d, double* forward,
+                                                      std::ptrdiff_t i, const V (&r)[7]) {
+  // r: cos, sin, 1 / cos of the update; the same of the downdate; the forward pivot.
+  const V wi = Load<V>(w + i), di = Load<V>(d + i);
+  const V after_update = (Load<V>(column + i) + r[1] * wi) * r[2];
+  Store<V>(w + i, r[0] * wi - r[1] * after_update);
+  const V after_downdate = (after_update - r[4] * di) * r[5];
+  Store<V>(d + i, r[3] * di - r[4] * after_downdate);
+  Store<V>(column + i, after_downdate);
+  if (kForward) Store<V>(forward + i, Load<V>(forward + i) - r[6] * after_downdate);
+}
+
+template <typename V, bool kForward>
+__attribute__((always_inline)) inline void Rotate(double* column, double* w, double* d, double* forward,
+                                                  double forward_pivot, std::ptrdiff_t count,
+                                                  const PlaneRotation& update, const PlaneRotation& downdate,
+                                                  const double* next) {
+  const V r[7] = {Splat<V>(update.cos),   Splat<V>(update.sin),   Splat<V>(update.inverse_cos),
+                  Splat<V>(downdate.cos), Splat<V>(downdate.sin), Splat<V>(downdate.inverse_cos),
+                  Splat<V>(forward_pivot)};
+  const double* ahead = next != nullptr ? next : column;  // without a next column, a harmless prefetch
   std::ptrdiff_t i = 0;
-#if defined(__SSE2__)
-  const __m128d cu = _mm_set1_pd(update.cos), su = _mm_set1_pd(update.sin), icu = _mm_set1_pd(update.inverse_cos);
-  const __m128d cd = _mm_set1_pd(downdate.cos), sd = _mm_set1_pd(downdate.sin), icd = _mm_set1_pd(downdate.inverse_cos);
-  const __m128d fp = _mm_set1_pd(forward_pivot);
-  for (; i + 2 <= count; i += 2) {
-    if (next != nullptr && (i & 7) == 0) _mm_prefetch(reinterpret_cast<const char*>(next + i), _MM_HINT_T0);
-    const __m128d wi = _mm_loadu_pd(w + i);
-    const __m128d di = _mm_loadu_pd(d + i);
-    const __m128d after_update = _mm_mul_pd(_mm_add_pd(_mm_loadu_pd(column + i), _mm_mul_pd(su, wi)), icu);
-    _mm_storeu_pd(w + i, _mm_sub_pd(_mm_mul_pd(cu, wi), _mm_mul_pd(su, after_update)));
-    const __m128d after_downdate = _mm_mul_pd(_mm_sub_pd(after_update, _mm_mul_pd(sd, di)), icd);
-    _mm_storeu_pd(d + i, _mm_sub_pd(_mm_mul_pd(cd, di), _mm_mul_pd(sd, after_downdate)));
-    _mm_storeu_pd(column + i, after_downdate);
-    if (kForward) _mm_storeu_pd(forward + i, _mm_sub_pd(_mm_loadu_pd(forward + i), _mm_mul_pd(fp, after_downdate)));
+  for (; i + kLineDoubles <= count; i += kLineDoubles) {
+    __builtin_prefetch(ahead + i, 0, 3);
+#pragma GCC unroll 4
+    for (std::ptrdiff_t k = 0; k < kLineDoubles; k += kLanes<V>)
+      RotateStep<V, kForward>(column, w, d, forward, i + k, r);
   }
-#endif
-  for (; i < count; ++i) RotateEntry<kForward>(column, w, d, forward, forward_pivot, i, update, downdate);
-}
-
-/// Rows [first, last) of SubtractTwoProducts, one row at a time (Eigen's scalar tail).
-void SubtractTwoProductsRows(const double* a, std::ptrdiff_t stride, std::ptrdiff_t first, std::ptrdiff_t last,
-                             std::ptrdiff_t j0, std::ptrdiff_t j1, const double* x, const double* y, double* u,
-                             double* v) {
-  for (std::ptrdiff_t i = first; i < last; ++i) {
-    double cx = 0.0, cy = 0.0;
-    for (std::ptrdiff_t j = j0; j < j1; ++j) {
-      const double aij = a[i + j * stride];
-      cx += aij * x[j];
-      cy += aij * y[j];
-    }
-    u[i] -= cx;
-    v[i] -= cy;
+  for (; i + kLanes<V> <= count; i += kLanes<V>) RotateStep<V, kForward>(column, w, d, forward, i, r);
+  for (; i < count; ++i) {
+    const double after_update = (column[i] + update.sin * w[i]) * update.inverse_cos;
+    w[i] = update.cos * w[i] - update.sin * after_update;
+    const double after_downdate = (after_update - downdate.sin * d[i]) * downdate.inverse_cos;
+    d[i] = downdate.cos * d[i] - downdate.sin * after_downdate;
+    column[i] = after_downdate;
+    if (kForward) forward[i] -= forward_pivot * after_downdate;
   }
 }
 
+/// Eigen 3.4's column blocking of a column-major matrix-vector product (GeneralMatrixVector.h).
 std::ptrdiff_t BlockColumns(std::ptrdiff_t stride, std::ptrdiff_t cols) {
   return cols < 128 ? cols : (stride * static_cast<std::ptrdiff_t>(sizeof(double)) < 32000 ? 16 : 4);
 }
 
-void SubtractTwoProductsBaseline(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
-                                 const double* x, const double* y, double* u, double* v) {
-  const std::ptrdiff_t block = BlockColumns(stride, cols);
-  for (std::ptrdiff_t j0 = 0; j0 < cols; j0 += block) {
-    const std::ptrdiff_t j1 = j0 + block < cols ? j0 + block : cols;
-    std::ptrdiff_t i = 0;
-#if defined(__SSE2__)
-    for (; i + 4 <= rows; i += 4) {
-      __m128d cx0 = _mm_setzero_pd(), cx1 = _mm_setzero_pd(), cy0 = _mm_setzero_pd(), cy1 = _mm_setzero_pd();
-      for (std::ptrdiff_t j = j0; j < j1; ++j) {
-        const double* aj = a + i + j * stride;
-        if ((i & 7) == 0 && j + block < cols) {
-          _mm_prefetch(reinterpret_cast<const char*>(aj + block * stride), _MM_HINT_T0);
-        }
-        const __m128d bx = _mm_set1_pd(x[j]), by = _mm_set1_pd(y[j]);
-        const __m128d a0 = _mm_loadu_pd(aj), a1 = _mm_loadu_pd(aj + 2);
-        cx0 = _mm_add_pd(_mm_mul_pd(a0, bx), cx0);
-        cx1 = _mm_add_pd(_mm_mul_pd(a1, bx), cx1);
-        cy0 = _mm_add_pd(_mm_mul_pd(a0, by), cy0);
-        cy1 = _mm_add_pd(_mm_mul_pd(a1, by), cy1);
-      }
-      _mm_storeu_pd(u + i, _mm_sub_pd(_mm_loadu_pd(u + i), cx0));
-      _mm_storeu_pd(u + i + 2, _mm_sub_pd(_mm_loadu_pd(u + i + 2), cx1));
-      _mm_storeu_pd(v + i, _mm_sub_pd(_mm_loadu_pd(v + i), cy0));
-      _mm_storeu_pd(v + i + 2, _mm_sub_pd(_mm_loadu_pd(v + i + 2), cy1));
+/// For each of the `products` right-hand sides x_p (x[p]) and results res[p]: res_p[i] -= sum_j a(i, j) x_p[j]
+/// over columns j0 <= j < j1 (summed from j0 up, then subtracted), for rows i < rows; prefetches the same rows
+/// `ahead` doubles on (the next block's columns) when `prefetch`.
+template <typename V, int kProducts>
+__attribute__((always_inline)) inline void SubtractProducts(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows,
+                                                            std::ptrdiff_t j0, std::ptrdiff_t j1,
+                                                            const double* const (&x)[kProducts],
+                                                            double* const (&res)[kProducts], std::ptrdiff_t ahead,
+                                                            bool prefetch) {
+  constexpr std::ptrdiff_t kVectors = kLineDoubles / kLanes<V>;  // a chunk of 8 rows
+  std::ptrdiff_t i = 0;
+  for (; i + kLineDoubles <= rows; i += kLineDoubles) {
+    V c[kProducts][kVectors];
+#pragma GCC unroll 8
+    for (int p = 0; p < kProducts; ++p) {
+#pragma GCC unroll 4
+      for (std::ptrdiff_t v = 0; v < kVectors; ++v) c[p][v] = Splat<V>(0.0);
     }
-#endif
-    SubtractTwoProductsRows(a, stride, i, rows, j0, j1, x, y, u, v);
+    for (std::ptrdiff_t j = j0; j < j1; ++j) {
+      const double* aj = a + i + j * stride;
+      if (prefetch) __builtin_prefetch(aj + ahead, 0, 3);
+#pragma GCC unroll 4
+      for (std::ptrdiff_t v = 0; v < kVectors; ++v) {
+        const V aij = Load<V>(aj + v * kLanes<V>);
+#pragma GCC unroll 8
+        for (int p = 0; p < kProducts; ++p) c[p][v] = aij * Splat<V>(x[p][j]) + c[p][v];
+      }
+    }
+#pragma GCC unroll 8
+    for (int p = 0; p < kProducts; ++p) {
+#pragma GCC unroll 4
+      for (std::ptrdiff_t v = 0; v < kVectors; ++v) {
+        double* out = res[p] + i + v * kLanes<V>;
+        Store<V>(out, Load<V>(out) - c[p][v]);
+      }
+    }
+  }
+  for (; i < rows; ++i) {
+    for (int p = 0; p < kProducts; ++p) {
+      double c = 0.0;
+      for (std::ptrdiff_t j = j0; j < j1; ++j) c += a[i + j * stride] * x[p][j];
+      res[p][i] -= c;
+    }
   }
 }
 
-constexpr std::ptrdiff_t kPanel = 8;  // EIGEN_TUNE_TRIANGULAR_PANEL_WIDTH
+template <typename V>
+__attribute__((always_inline)) inline void SubtractTwoProductsLanes(const double* a, std::ptrdiff_t stride,
+                                                                    std::ptrdiff_t rows, std::ptrdiff_t cols,
+                                                                    const double* x, const double* y, double* u,
+                                                                    double* v) {
+  const std::ptrdiff_t block = BlockColumns(stride, cols);
+  const double* const rhs[2] = {x, y};
+  double* const res[2] = {u, v};
+  for (std::ptrdiff_t j0 = 0; j0 < cols; j0 += block) {
+    const std::ptrdiff_t j1 = j0 + block < cols ? j0 + block : cols;
+    SubtractProducts<V, 2>(a, stride, rows, j0, j1, rhs, res, block * stride, j1 < cols);
+  }
+}
 
-/// res[i] -= sum_j a(i, j) x[j] over j < cols (<= kPanel, summed from j = 0) for rows i < rows, prefetching the
-/// same rows of the columns `ahead` doubles further on (Eigen's product below a panel of a triangular solve).
+/// Below a panel of the triangular solve: res[i] -= sum_j a(i, j) x[j], j < cols (<= kPanel), prefetching the
+/// same rows `ahead` doubles on (the next panel's columns).
+template <typename V>
+__attribute__((always_inline)) inline void SubtractPanelProduct(const double* a, std::ptrdiff_t stride,
+                                                                std::ptrdiff_t rows, std::ptrdiff_t cols,
+                                                                const double* x, double* res, std::ptrdiff_t ahead) {
+  const double* const rhs[1] = {x};
+  double* const out[1] = {res};
+  SubtractProducts<V, 1>(a, stride, rows, 0, cols, rhs, out, ahead, true);
+}
+
+// Entry points, one per width.
+template <bool kForward>
+void RotateBaseline(double* column, double* w, double* d, double* forward, double forward_pivot, std::ptrdiff_t count,
+                    const PlaneRotation& update, const PlaneRotation& downdate, const double* next) {
+  Rotate<Lanes2, kForward>(column, w, d, forward, forward_pivot, count, update, downdate, next);
+}
+void SubtractTwoProductsBaseline(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
+                                 const double* x, const double* y, double* u, double* v) {
+  SubtractTwoProductsLanes<Lanes2>(a, stride, rows, cols, x, y, u, v);
+}
 void SubtractPanelProductBaseline(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
                                   const double* x, double* res, std::ptrdiff_t ahead) {
-  std::ptrdiff_t i = 0;
-#if defined(__SSE2__)
-  for (; i + 8 <= rows; i += 8) {
-    __m128d c0 = _mm_setzero_pd(), c1 = c0, c2 = c0, c3 = c0;
-    for (std::ptrdiff_t j = 0; j < cols; ++j) {
-      const double* aj = a + i + j * stride;
-      _mm_prefetch(reinterpret_cast<const char*>(aj + ahead), _MM_HINT_T0);
-      const __m128d b = _mm_set1_pd(x[j]);
-      c0 = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(aj), b), c0);
-      c1 = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(aj + 2), b), c1);
-      c2 = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(aj + 4), b), c2);
-      c3 = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(aj + 6), b), c3);
-    }
-    _mm_storeu_pd(res + i, _mm_sub_pd(_mm_loadu_pd(res + i), c0));
-    _mm_storeu_pd(res + i + 2, _mm_sub_pd(_mm_loadu_pd(res + i + 2), c1));
-    _mm_storeu_pd(res + i + 4, _mm_sub_pd(_mm_loadu_pd(res + i + 4), c2));
-    _mm_storeu_pd(res + i + 6, _mm_sub_pd(_mm_loadu_pd(res + i + 6), c3));
-  }
-#endif
-  for (; i < rows; ++i) {
-    double c = 0.0;
-    for (std::ptrdiff_t j = 0; j < cols; ++j) c += a[i + j * stride] * x[j];
-    res[i] -= c;
-  }
+  SubtractPanelProduct<Lanes2>(a, stride, rows, cols, x, res, ahead);
 }
 
 #if defined(IDLEARN_FACTOR_KERNELS_AVX2)
-__attribute__((target("avx2"))) void SubtractPanelProductAvx2(const double* a, std::ptrdiff_t stride,
-                                                              std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
-                                                              double* res, std::ptrdiff_t ahead) {
-  std::ptrdiff_t i = 0;
-  for (; i + 8 <= rows; i += 8) {
-    __m256d c0 = _mm256_setzero_pd(), c1 = c0;
-    for (std::ptrdiff_t j = 0; j < cols; ++j) {
-      const double* aj = a + i + j * stride;
-      _mm_prefetch(reinterpret_cast<const char*>(aj + ahead), _MM_HINT_T0);
-      const __m256d b = _mm256_set1_pd(x[j]);
-      c0 = _mm256_add_pd(_mm256_mul_pd(_mm256_loadu_pd(aj), b), c0);
-      c1 = _mm256_add_pd(_mm256_mul_pd(_mm256_loadu_pd(aj + 4), b), c1);
-    }
-    _mm256_storeu_pd(res + i, _mm256_sub_pd(_mm256_loadu_pd(res + i), c0));
-    _mm256_storeu_pd(res + i + 4, _mm256_sub_pd(_mm256_loadu_pd(res + i + 4), c1));
-  }
-  for (; i < rows; ++i) {
-    double c = 0.0;
-    for (std::ptrdiff_t j = 0; j < cols; ++j) c += a[i + j * stride] * x[j];
-    res[i] -= c;
-  }
-}
-
-/// Four entries of the sweep's step (RotateEntry) at once.
-template <bool kForward>
-__attribute__((target("avx2"), always_inline)) inline void RotateFourAvx2(double* column, double* w, double* d,
-                                                                          double* forward, __m256d cu, __m256d su,
-                                                                          __m256d icu, __m256d cd, __m256d sd,
-                                                                          __m256d icd, __m256d fp) {
-  const __m256d wi = _mm256_loadu_pd(w);
-  const __m256d di = _mm256_loadu_pd(d);
-  const __m256d after_update = _mm256_mul_pd(_mm256_add_pd(_mm256_loadu_pd(column), _mm256_mul_pd(su, wi)), icu);
-  _mm256_storeu_pd(w, _mm256_sub_pd(_mm256_mul_pd(cu, wi), _mm256_mul_pd(su, after_update)));
-  const __m256d after_downdate = _mm256_mul_pd(_mm256_sub_pd(after_update, _mm256_mul_pd(sd, di)), icd);
-  _mm256_storeu_pd(d, _mm256_sub_pd(_mm256_mul_pd(cd, di), _mm256_mul_pd(sd, after_downdate)));
-  _mm256_storeu_pd(column, after_downdate);
-  if (kForward) _mm256_storeu_pd(forward, _mm256_sub_pd(_mm256_loadu_pd(forward), _mm256_mul_pd(fp, after_downdate)));
-}
-
 template <bool kForward>
 __attribute__((target("avx2"))) void RotateAvx2(double* column, double* w, double* d, double* forward,
                                                 double forward_pivot, std::ptrdiff_t count, const PlaneRotation& update,
                                                 const PlaneRotation& downdate, const double* next) {
-  std::ptrdiff_t i = 0;
-  const __m256d cu = _mm256_set1_pd(update.cos), su = _mm256_set1_pd(update.sin);
-  const __m256d icu = _mm256_set1_pd(update.inverse_cos);
-  const __m256d cd = _mm256_set1_pd(downdate.cos), sd = _mm256_set1_pd(downdate.sin);
-  const __m256d icd = _mm256_set1_pd(downdate.inverse_cos);
-  const __m256d fp = _mm256_set1_pd(forward_pivot);
-  const double* ahead = next != nullptr ? next : column;  // without a next column, a harmless prefetch
-  for (; i + 8 <= count; i += 8) {
-    _mm_prefetch(reinterpret_cast<const char*>(ahead + i), _MM_HINT_T0);
-    RotateFourAvx2<kForward>(column + i, w + i, d + i, forward + i, cu, su, icu, cd, sd, icd, fp);
-    RotateFourAvx2<kForward>(column + i + 4, w + i + 4, d + i + 4, forward + i + 4, cu, su, icu, cd, sd, icd, fp);
-  }
-  for (; i + 4 <= count; i += 4) {
-    RotateFourAvx2<kForward>(column + i, w + i, d + i, forward + i, cu, su, icu, cd, sd, icd, fp);
-  }
-  for (; i < count; ++i) RotateEntry<kForward>(column, w, d, forward, forward_pivot, i, update, downdate);
+  Rotate<Lanes4, kForward>(column, w, d, forward, forward_pivot, count, update, downdate, next);
 }
-
 __attribute__((target("avx2"))) void SubtractTwoProductsAvx2(const double* a, std::ptrdiff_t stride,
                                                              std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
                                                              const double* y, double* u, double* v) {
-  const std::ptrdiff_t block = BlockColumns(stride, cols);
-  for (std::ptrdiff_t j0 = 0; j0 < cols; j0 += block) {
-    const std::ptrdiff_t j1 = j0 + block < cols ? j0 + block : cols;
-    std::ptrdiff_t i = 0;
-    for (; i + 8 <= rows; i += 8) {
-      __m256d cx0 = _mm256_setzero_pd(), cx1 = _mm256_setzero_pd();
-      __m256d cy0 = _mm256_setzero_pd(), cy1 = _mm256_setzero_pd();
-      for (std::ptrdiff_t j = j0; j < j1; ++j) {
-        const double* aj = a + i + j * stride;
-        if (j + block < cols) _mm_prefetch(reinterpret_cast<const char*>(aj + block * stride), _MM_HINT_T0);
-        const __m256d bx = _mm256_set1_pd(x[j]), by = _mm256_set1_pd(y[j]);
-        const __m256d a0 = _mm256_loadu_pd(aj), a1 = _mm256_loadu_pd(aj + 4);
-        cx0 = _mm256_add_pd(_mm256_mul_pd(a0, bx), cx0);
-        cx1 = _mm256_add_pd(_mm256_mul_pd(a1, bx), cx1);
-        cy0 = _mm256_add_pd(_mm256_mul_pd(a0, by), cy0);
-        cy1 = _mm256_add_pd(_mm256_mul_pd(a1, by), cy1);
-      }
-      _mm256_storeu_pd(u + i, _mm256_sub_pd(_mm256_loadu_pd(u + i), cx0));
-      _mm256_storeu_pd(u + i + 4, _mm256_sub_pd(_mm256_loadu_pd(u + i + 4), cx1));
-      _mm256_storeu_pd(v + i, _mm256_sub_pd(_mm256_loadu_pd(v + i), cy0));
-      _mm256_storeu_pd(v + i + 4, _mm256_sub_pd(_mm256_loadu_pd(v + i + 4), cy1));
-    }
-    SubtractTwoProductsRows(a, stride, i, rows, j0, j1, x, y, u, v);
-  }
+  SubtractTwoProductsLanes<Lanes4>(a, stride, rows, cols, x, y, u, v);
+}
+__attribute__((target("avx2"))) void SubtractPanelProductAvx2(const double* a, std::ptrdiff_t stride,
+                                                              std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
+                                                              double* res, std::ptrdiff_t ahead) {
+  SubtractPanelProduct<Lanes4>(a, stride, rows, cols, x, res, ahead);
 }
 #endif
+#pragma GCC diagnostic pop
 
 bool UseAvx2(FactorKernelIsa isa) {
   if (isa == FactorKernelIsa::kBaseline) return false;

@@ -2,7 +2,9 @@
 // no framework): squared distances of the data window, one smoothed hyperparameter update (1 gradient step)
 // and one prediction, for windows of N in {25, 50, 100} points and inputs of dimension D = 6 (q, qdot, qddot
 // of a 2-joint arm) or D = 21 (7 joints); and its components (Fit, gradient, distance matrix) for attribution.
-// Each benchmark repeats 5 times and reports mean / median / stddev / max; the window slides along a
+// BM_GpFitChangedPoint is the amortised mode's tick between hyperparameter steps (O(N^2) fit updates of 1 or 7
+// joints, N in {200, 1000}) over a fixed 100 iterations, the unit to compare builds by under callgrind.
+// Each other benchmark repeats 5 times and reports mean / median / stddev / max; the window slides along a
 // recorded trajectory so that accepted and rejected updates both occur.
 // The block-level tick (GaussianProcessErrorModel in a diagram, against the dense reference) is in
 // gp_tick_bench.cpp.
@@ -12,6 +14,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -145,6 +148,47 @@ void BM_GpSquaredDistances(benchmark::State& state) {
   }
 }
 
+/// The amortised mode's tick between hyperparameter steps, solver level: the window of N points (D = 21) slides
+/// by one point (its slot stepping by 37, so that the 100 iterations sample the whole window), the distance
+/// matrix's row and column are updated, and each joint's fit follows in O(N^2)
+/// (FitChangedPoint). A fixed number of iterations, so that instruction counts (callgrind) compare builds.
+void BM_GpFitChangedPoint(benchmark::State& state) {
+  const int joints = static_cast<int>(state.range(0));
+  const int n = static_cast<int>(state.range(1));
+  constexpr int kDimension = 21;
+  constexpr int kSlotStride = 37;  // coprime to N: a short run replaces slots spread over the window, as N ticks do
+  const int samples = 2 * n + static_cast<int>(state.max_iterations);
+  const Trajectory trajectory = MakeTrajectory(kDimension, samples);
+  Eigen::MatrixXd inputs = trajectory.inputs.leftCols(n);
+  Eigen::MatrixXd targets = trajectory.targets.topRows(n);
+  Eigen::MatrixXd distances(n, n);
+  SquaredExponentialGp::ComputeSquaredDistances(inputs, distances);
+  const GpHyperparameters theta{0.05, 0.5, 1.5};
+  std::vector<SquaredExponentialGp> gps;
+  for (int k = 0; k < joints; ++k) {
+    gps.emplace_back(n);
+    gps[k].Fit(distances, targets.col(k), theta);
+  }
+  Eigen::VectorXd column(n);
+  int tick = 0;
+  for (auto _ : state) {
+    const int slot = (tick * kSlotStride) % n;
+    const int sample = n + tick % (samples - n);
+    inputs.col(slot) = trajectory.inputs.col(sample);
+    targets.row(slot) = trajectory.targets.row(sample).head(targets.cols());
+    SquaredExponentialGp::ComputeSquaredDistancesToPoint(inputs, inputs.col(slot), column);
+    distances.col(slot) = column;
+    distances.row(slot) = column.transpose();
+    for (int k = 0; k < joints; ++k) {
+      benchmark::DoNotOptimize(gps[k].FitChangedPoint(distances, targets.col(k), theta, slot));
+    }
+    ++tick;
+  }
+  std::int64_t updates = 0;
+  for (const SquaredExponentialGp& gp : gps) updates += gp.factor_updates();
+  state.counters["factor_updates"] = static_cast<double>(updates);
+}
+
 void Configure(benchmark::internal::Benchmark* benchmark) {
   benchmark->Unit(benchmark::kMicrosecond)->MinTime(0.1)->Repetitions(5)->ReportAggregatesOnly(true);
   benchmark->ComputeStatistics("max",
@@ -155,6 +199,11 @@ BENCHMARK(BM_GpJointTick)->ArgNames({"N", "D"})->ArgsProduct({{25, 50, 100}, {6,
 BENCHMARK(BM_GpPlanarTick)->ArgName("N")->Arg(25)->Arg(50)->Arg(100)->Apply(Configure);
 BENCHMARK(BM_GpFit)->ArgName("N")->Arg(25)->Arg(50)->Arg(100)->Apply(Configure);
 BENCHMARK(BM_GpGradient)->ArgName("N")->Arg(25)->Arg(50)->Arg(100)->Apply(Configure);
+BENCHMARK(BM_GpFitChangedPoint)
+    ->ArgNames({"joints", "N"})
+    ->ArgsProduct({{1, 7}, {200, 1000}})
+    ->Iterations(100)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_GpSquaredDistances)->ArgNames({"N", "D"})->ArgsProduct({{50}, {6, 21}})->Apply(Configure);
 
 }  // namespace
