@@ -119,6 +119,22 @@ GaussianProcessErrorModel::GaussianProcessErrorModel(std::shared_ptr<const Inver
   num_joints_ = model_->num_joints();
   input_dim_ = 3 * num_joints_;
   const int j = num_joints_;
+  const Eigen::VectorXd& floors = params_.noise_floor_per_joint;
+  Require(floors.size() == 0 || floors.size() == j,
+          "noise_floor_per_joint must be empty or have one entry per joint (" + std::to_string(j) + "), got " +
+              std::to_string(floors.size()));
+  joint_hyperparameters_.assign(j, params_.hyperparameters);
+  for (Eigen::Index k = 0; k < floors.size(); ++k) {
+    Require(
+        std::isfinite(floors[k]) && floors[k] >= 0.0,
+        "noise_floor_per_joint[" + std::to_string(k) + "] must be finite and >= 0, got " + std::to_string(floors[k]));
+    if (floors[k] == 0.0) continue;
+    Require(floors[k] <= th.noise_std && floors[k] <= hi.noise_std,
+            "noise_floor_per_joint[" + std::to_string(k) + "] (" + std::to_string(floors[k]) +
+                ") must be <= the initial and the upper noise_std (" + std::to_string(th.noise_std) + ", " +
+                std::to_string(hi.noise_std) + ")");
+    joint_hyperparameters_[k].lower.noise_std = floors[k];
+  }
   const InputWeights& w = params_.input_weights;
   weights_inputs_ = w.q != 1.0 || w.qdot != 1.0 || w.qdd != 1.0;
   input_weight_.resize(input_dim_);
@@ -284,7 +300,7 @@ void GaussianProcessErrorModel::Update(const BlockContext& context, DiscreteValu
       ws.jitter_matched[k] = 0;
       if (TakesHyperparameterStep(update, k)) {
         const HyperparameterUpdateResult result = UpdateSmoothedHyperparameters(
-            distances, window_targets, params_.hyperparameters, &smoothed, &gp, changed_point);
+            distances, window_targets, joint_hyperparameters_[k], &smoothed, &gp, changed_point);
         if (params_.hyperparameters.gradient_steps > 0) ws.step_outcome[k] = result.accepted ? 1 : -1;
         ws.jitter_matched[k] = result.jitter_matched ? 1 : 0;
       } else if (changed_point >= 0) {

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "blocks/framework/block.h"
 #include "blocks/models/inverse_dynamics_model.h"
@@ -52,6 +53,13 @@ namespace idlearn {
 /// scale per group, lambda / w (a fixed ARD over the three groups of mixed units). The window state
 /// "window_inputs" holds the weighted inputs; the targets use the unweighted ones. With all weights 1 no
 /// multiplication is done (the same bits as without the option).
+///
+/// Per-joint noise floors (Params::noise_floor_per_joint, empty by default = one bound for every joint): the
+/// joints' torques differ by orders of magnitude (a shoulder's target noise is its acceleration noise times
+/// an inertia of kg m^2, a wrist's little more than the torque noise), so one lower bound of sigma_y is either
+/// below the shoulder's noise or far above the wrist's. Joint k's hyperparameter step and fits then use the
+/// bounds of hyperparameters with lower.noise_std replaced by its entry (each joint's GP is its own problem).
+/// The initial sigma_y must lie within every joint's bounds.
 ///
 /// Predictive variance (Params::computes_predictive_variance, off by default): adds the output
 /// "predictive_variance_ratio" (J values in [0, 1], reading q, qdot and qdd_desired like "psi"): per joint,
@@ -109,6 +117,10 @@ class GaussianProcessErrorModel final : public Block {
     InputWeights input_weights;
     /// The training points' acceleration and target (kMeasuredAcceleration: the paper's).
     Target target = Target::kMeasuredAcceleration;
+    /// Per-joint lower bounds of sigma_y [torque units]: empty (every joint uses hyperparameters.lower.noise_std,
+    /// the paper's single bound), or one entry per joint, finite and >= 0, where an entry > 0 replaces
+    /// hyperparameters.lower.noise_std for that joint's GP and 0 keeps it (see the class comment).
+    Eigen::VectorXd noise_floor_per_joint;
   };
   static constexpr int kMaxHyperparameterPeriodTicks = 1000000;
 
@@ -150,8 +162,9 @@ class GaussianProcessErrorModel final : public Block {
   Params params_;
   int num_joints_;
   int input_dim_;
-  bool weights_inputs_ = false;   // some input weight differs from 1
-  Eigen::VectorXd input_weight_;  // input_dim: w_q (J times), w_qdot (J), w_qdd (J)
+  bool weights_inputs_ = false;                                      // some input weight differs from 1
+  Eigen::VectorXd input_weight_;                                     // input_dim: w_q (J times), w_qdot (J), w_qdd (J)
+  std::vector<HyperparameterUpdateSettings> joint_hyperparameters_;  // J: the bounds of each joint's steps
   InputPort q_, qdot_, qdd_desired_, qdd_actual_, tau_;
   InputPort sample_trusted_;                                      // Params::reads_sample_trusted only
   DiscreteStateIndex window_inputs_;                              // input_dim x N, column-major ring buffer

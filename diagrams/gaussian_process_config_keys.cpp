@@ -19,6 +19,15 @@ void CheckGaussianProcessKeys(const GaussianProcessErrorModel::Params& gp, const
     }
   };
   check("noise_std", lo.noise_std, in.noise_std, hi.noise_std);
+  const Eigen::VectorXd& floors = gp.noise_floor_per_joint;
+  for (Eigen::Index k = 0; k < floors.size(); ++k) {
+    if (floors[k] > 0.0 && (floors[k] > in.noise_std || floors[k] > hi.noise_std)) {
+      throw ConfigError(source + ": key 'gp.lower.noise_std_per_joint' entry " + std::to_string(k) + " (" +
+                        FormatConfigReal(floors[k]) + ") must be <= gp.initial.noise_std (" +
+                        FormatConfigReal(in.noise_std) + ") and gp.upper.noise_std (" + FormatConfigReal(hi.noise_std) +
+                        ")");
+    }
+  }
   check("signal_std", lo.signal_std, in.signal_std, hi.signal_std);
   check("length_scale", lo.length_scale, in.length_scale, hi.length_scale);
 }

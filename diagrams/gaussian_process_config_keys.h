@@ -18,10 +18,11 @@ namespace idlearn {
 /// throws ConfigError naming `source` and the keys.
 void CheckGaussianProcessKeys(const GaussianProcessErrorModel::Params& gp, const std::string& source);
 
-/// Declares the gp.* keys of `schema` on the parameters `gp` returns, and their cross-key check.
+/// Declares the gp.* keys of `schema` on the parameters `gp` returns (a GP over `joints` joints), and their
+/// cross-key check.
 template <class Config>
-void AddGaussianProcessKeys(ConfigSchema<Config>& schema,
-                            std::function<GaussianProcessErrorModel::Params&(Config&)> gp) {
+void AddGaussianProcessKeys(ConfigSchema<Config>& schema, std::function<GaussianProcessErrorModel::Params&(Config&)> gp,
+                            int joints) {
   const ConfigRange positive = ConfigRange::Positive();
   const ConfigRange unit = ConfigRange::UnitInterval();
   schema
@@ -83,6 +84,14 @@ void AddGaussianProcessKeys(ConfigSchema<Config>& schema,
         .Real(std::string("gp.upper.") + names[i], positive, std::string("upper bound of ") + meanings[i],
               [gp, pick](Config& c) -> double& { return pick(gp(c).hyperparameters.upper); });
   }
+  schema.RealList("gp.lower.noise_std_per_joint", static_cast<std::size_t>(joints), ConfigRange::NonNegative(),
+                  "per-joint lower bounds of sigma_y, an entry > 0 replacing gp.lower.noise_std for its joint, 0 "
+                  "keeping it (all 0 = the paper's single bound) [N or N m]",
+                  [gp, joints](Config& c) -> Eigen::Ref<Eigen::VectorXd> {
+                    Eigen::VectorXd& floors = gp(c).noise_floor_per_joint;
+                    if (floors.size() != joints) floors = Eigen::VectorXd::Zero(joints);
+                    return floors;
+                  });
   const ConfigRange weight{0.0, GaussianProcessErrorModel::kMaxInputWeight, true, false};
   schema
       .Real(

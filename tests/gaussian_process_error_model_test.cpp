@@ -794,6 +794,52 @@ TEST(GaussianProcessErrorModelTest, DesiredAccelerationTargetIsThePapersGpFedThe
   EXPECT_GT(by_target.psi.back().cwiseAbs().maxCoeff(), 0.01);
 }
 
+TEST(GaussianProcessErrorModelTest, PerJointNoiseFloorsGiveEachJointTheGpOfItsOwnFloor) {
+  // Each joint's GP is its own problem on the shared window: joint k of the block with per-joint floors
+  // must be, to the bit, joint k of a block whose single floor is that joint's (0 = the common one).
+  constexpr int kTicks = 120;
+  const ArmSignals x = MakeArmSignals(kTicks, 25);
+  GaussianProcessErrorModel::Params floored = ArmParams(20, 2, 1.0);
+  Eigen::VectorXd floors(kArmJoints);
+  floors << 0.2, 0.0, 0.22, 0.0, 0.0, 0.0, 0.25;
+  floored.noise_floor_per_joint = floors;
+  const ArmRecord by_joint = RunArm(x, ArmModel(), floored, kTicks);
+  const ArmRecord common = RunArm(x, ArmModel(), ArmParams(20, 2, 1.0), kTicks);
+  for (double floor : {0.2, 0.22, 0.25}) {
+    GaussianProcessErrorModel::Params single = ArmParams(20, 2, 1.0);
+    single.hyperparameters.lower.noise_std = floor;
+    const ArmRecord one_floor = RunArm(x, ArmModel(), single, kTicks);
+    for (int j = 0; j < kArmJoints; ++j) {
+      if (floors[j] != floor) continue;
+      double lowest = floor * 10.0;
+      for (int k = 0; k < kTicks; ++k) {
+        ASSERT_EQ(by_joint.psi[k][j], one_floor.psi[k][j]) << "joint " << j << ", tick " << k;
+        ExpectSameTheta(by_joint.theta[k][j], one_floor.theta[k][j]);
+        ASSERT_GE(by_joint.theta[k][j].noise_std, floor);
+        lowest = std::min(lowest, by_joint.theta[k][j].noise_std);
+      }
+      // Without the floor this joint's sigma_y falls to about 0.03: the floor must be what holds it up.
+      EXPECT_LT(lowest, 1.1 * floor) << "joint " << j << ": the floor " << floor << " never binds";
+      EXPECT_NE(by_joint.psi.back()[j], common.psi.back()[j]);
+    }
+  }
+  for (int j : {1, 3, 4, 5}) {  // entries 0 keep the common floor
+    for (int k = 0; k < kTicks; ++k) ASSERT_EQ(by_joint.psi[k][j], common.psi[k][j]) << "joint " << j << ", tick " << k;
+  }
+  GaussianProcessErrorModel::Params bad = ArmParams(20, 2, 1.0);
+  bad.noise_floor_per_joint = Eigen::VectorXd::Constant(3, 0.1);
+  EXPECT_TRUE(testing::ThrowsWithMessage<std::invalid_argument>(
+      [&] { GaussianProcessErrorModel(ArmModel(), bad, kDt); }, {"noise_floor_per_joint", "one entry per joint", "7"}));
+  bad.noise_floor_per_joint = Eigen::VectorXd::Constant(kArmJoints, 0.5);  // above the initial sigma_y 0.3
+  EXPECT_TRUE(testing::ThrowsWithMessage<std::invalid_argument>(
+      [&] { GaussianProcessErrorModel(ArmModel(), bad, kDt); }, {"noise_floor_per_joint[0]", "initial"}));
+  bad.noise_floor_per_joint[2] = -1.0;
+  bad.noise_floor_per_joint[0] = 0.1;
+  bad.noise_floor_per_joint[1] = 0.1;
+  EXPECT_TRUE(testing::ThrowsWithMessage<std::invalid_argument>(
+      [&] { GaussianProcessErrorModel(ArmModel(), bad, kDt); }, {"noise_floor_per_joint[2]", ">= 0"}));
+}
+
 TEST(GaussianProcessErrorModelTest, WeightedTicksAllocateNothing) {
   constexpr int kWarmUp = 30, kTicks = 50;  // the 20-point window is full and predicting before counting
   GaussianProcessErrorModel::Params params = ArmParams(20, 1, 1.0);

@@ -85,7 +85,8 @@ ConfigSchema<KukaConfig> MakeKukaConfigSchema() {
   AddLearningRateScheduleKeys<C>(
       s, [](C& c) -> LearningRateScheduleSettings& { return c.learning_rate_schedule; },
       [](const C& c) { return c.control_period_sec; });
-  AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
+  AddGaussianProcessKeys<C>(
+      s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; }, kKukaJoints);
   AddMotionEstimatorKeys<C>(
       s, [](C& c) -> MotionEstimatorChoice& { return c.estimator; }, [](const C& c) { return c.control_period_sec; });
   AddMeasurementGateKeys<C>(s, [](C& c) -> MeasurementGate::Params& { return c.gate; });

@@ -73,7 +73,8 @@ ConfigSchema<PlanarConfig> MakePlanarConfigSchema() {
   AddLearningRateScheduleKeys<C>(
       s, [](C& c) -> LearningRateScheduleSettings& { return c.learning_rate_schedule; },
       [](const C& c) { return c.control_period_sec; });
-  AddGaussianProcessKeys<C>(s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; });
+  AddGaussianProcessKeys<C>(
+      s, [](C& c) -> GaussianProcessErrorModel::Params& { return c.gp; }, 2);  // the x and y axes
   AddMotionEstimatorKeys<C>(
       s, [](C& c) -> MotionEstimatorChoice& { return c.estimator; }, [](const C& c) { return c.control_period_sec; });
   AddMeasurementGateKeys<C>(s, [](C& c) -> MeasurementGate::Params& { return c.gate; });

@@ -13,6 +13,7 @@
 #include "diagrams/cli/scenario_file.h"
 #include "diagrams/config_error.h"
 #include "diagrams/planar/planar_scenario.h"
+#include "tests/cli/gp_params_loading.h"
 #include "tests/cli/idlearn_program_fixture.h"
 #include "tests/cli/planar_file_loading.h"
 #include "tests/error_message_assertions.h"
@@ -20,13 +21,8 @@
 namespace idlearn {
 namespace {
 
-/// The GP parameters of a planar (or KUKA) scenario document holding only its kind, with `overrides`.
-GaussianProcessErrorModel::Params PlanarGp(const std::vector<std::string>& overrides) {
-  return testing::LoadPlanar("scenario: planar\n", "test.yaml", overrides).base.gp;
-}
-GaussianProcessErrorModel::Params KukaGp(const std::vector<std::string>& overrides) {
-  return LoadKukaScenarioFile(ReadScenarioDocument("scenario: kuka\n", "k.yaml", overrides), "k.yaml").base.gp;
-}
+using testing::KukaGp;
+using testing::PlanarGp;
 
 TEST(GpInputWeightKeysTest, ValuesReachTheGpAndTheDefaultIsThePapersGp) {
   const GaussianProcessErrorModel::InputWeights planar = PlanarGp({}).input_weights;
