@@ -18,7 +18,9 @@ Eigen::VectorXd RandomVector(Eigen::Index n, std::mt19937& rng) {
 }
 
 bool SameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+  if (a.size() != b.size()) return false;
+  // An empty Eigen vector's data() is null, which memcmp must not be given even for 0 bytes.
+  return a.size() == 0 || std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
 }
 
 // The sweep's step written out one entry at a time, as the factor update computed it before the kernels.
