@@ -6,10 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "diagrams/cli/kuka_command.h"
-#include "diagrams/cli/scenario_document.h"
 #include "diagrams/config_error.h"
-#include "tests/cli/planar_file_loading.h"
+#include "tests/cli/gp_params_loading.h"
 #include "tests/error_message_assertions.h"
 
 namespace idlearn {
@@ -17,12 +15,8 @@ namespace {
 
 using Target = GaussianProcessErrorModel::Target;
 
-Target PlanarTarget(const std::vector<std::string>& overrides) {
-  return testing::LoadPlanar("scenario: planar\n", "test.yaml", overrides).base.gp.target;
-}
-Target KukaTarget(const std::vector<std::string>& overrides) {
-  return LoadKukaScenarioFile(ReadScenarioDocument("scenario: kuka\n", "k.yaml", overrides), "k.yaml").base.gp.target;
-}
+Target PlanarTarget(const std::vector<std::string>& overrides) { return testing::PlanarGp(overrides).target; }
+Target KukaTarget(const std::vector<std::string>& overrides) { return testing::KukaGp(overrides).target; }
 
 TEST(GpTargetKeyTest, MeasuredAccelerationByDefaultDesiredOnRequestOtherNamesRefused) {
   EXPECT_EQ(PlanarTarget({}), Target::kMeasuredAcceleration);
