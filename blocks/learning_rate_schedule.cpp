@@ -34,6 +34,9 @@ void LearningRateSchedule::Validate(const Params& p) {
           "rise_ratio must be finite and >= 1, got " + std::to_string(p.rise_ratio));
   Require(p.variance_threshold > 0.0 && p.variance_threshold <= 1.0,
           "variance_threshold must be in (0, 1], got " + std::to_string(p.variance_threshold));
+  Require(p.initial == 0.0 || (p.initial >= p.min && p.initial <= p.max),
+          "initial must be 0 (= max) or in [min, max] = [" + std::to_string(p.min) + ", " + std::to_string(p.max) +
+              "], got " + std::to_string(p.initial));
 }
 
 LearningRateSchedule::LearningRateSchedule(int num_joints, const Params& params, double period_sec,
@@ -50,7 +53,7 @@ LearningRateSchedule::LearningRateSchedule(int num_joints, const Params& params,
   qdd_actual_ = DeclareInputPort("qdd_actual", n);
   if (reads_predictive_variance_) variance_ratio_ = DeclareInputPort("predictive_variance_ratio", n);
   DeclareOutputPort("learning_rate", n, &LearningRateSchedule::CalcLearningRate, DependsOn::Nothing());
-  learning_rate_ = DeclareDiscreteState("learning_rate", Eigen::VectorXd::Constant(n, params_.max));
+  learning_rate_ = DeclareDiscreteState("learning_rate", Eigen::VectorXd::Constant(n, initial_rate()));
   fast_average_ = DeclareDiscreteState("fast_average", Eigen::VectorXd::Zero(n));
   slow_average_ = DeclareDiscreteState("slow_average", Eigen::VectorXd::Zero(n));
   has_average_ = DeclareDiscreteState("has_average", Eigen::VectorXd::Zero(n));

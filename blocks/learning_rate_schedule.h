@@ -21,7 +21,8 @@ namespace idlearn {
 ///   sudden change  f_j > rise_ratio s_j, or v_j rose above variance_threshold this tick:  eta_j = max
 ///   accurate       f_j <= s_j and v_j <= variance_threshold:   eta_j <- max(min, eta_j exp(-dt / fall_time_sec))
 ///   otherwise      eta_j unchanged.
-/// Without the variance input the v_j conditions are dropped. eta starts at max. A joint whose e_j (or v_j)
+/// Without the variance input the v_j conditions are dropped. eta starts at Params::initial (max by default).
+/// A joint whose e_j (or v_j)
 /// is not finite is not updated (averages and eta kept); such ticks are counted in RejectedSamples().
 ///
 /// Output "learning_rate" (one eta per joint) reads the state only (the rate of tick k follows the
@@ -31,12 +32,13 @@ class LearningRateSchedule final : public Block {
   /// The rule's constants; ranges are checked by the constructor.
   struct Params {
     double min = 0.1;                 ///< lowest eta, > 0 (units of the adapter's eta)
-    double max = 0.9;                 ///< highest eta and the starting one, >= min, finite
+    double max = 0.9;                 ///< highest eta (and the starting one by default), >= min, finite
     double fall_time_sec = 1.0;       ///< time constant of the geometric fall of eta [s], > 0
     double fast_time_sec = 0.05;      ///< time constant of the fast average of e^2 [s], > 0
     double slow_time_sec = 1.0;       ///< time constant of the slow average of e^2 [s], > fast_time_sec
     double rise_ratio = 4.0;          ///< fast / slow average above which eta jumps to max, >= 1
     double variance_threshold = 1.0;  ///< predictive variance ratio above which eta does not fall, (0, 1]
+    double initial = 0.0;             ///< starting eta: 0 = max, else in [min, max]
   };
 
   /// `num_joints` >= 1, `period_sec` > 0 (the control tick); `reads_predictive_variance` adds the input
@@ -52,6 +54,9 @@ class LearningRateSchedule final : public Block {
   std::int64_t RejectedSamples(const Context& context) const;
   /// Sudden changes that raised a joint's eta to max so far, summed over joints.
   std::int64_t Rises(const Context& context) const;
+
+  /// The eta every joint starts at: Params::initial, or max if it is 0.
+  double initial_rate() const { return params_.initial > 0.0 ? params_.initial : params_.max; }
 
   const Params& params() const { return params_; }
   bool reads_predictive_variance() const { return reads_predictive_variance_; }

@@ -42,8 +42,11 @@ void AddLearningRateScheduleKeys(ConfigSchema<Config>& schema,
                [schedule](Config& c) -> bool& { return schedule(c).enabled; })
       .Real("learning_rate_schedule.min", positive, "lowest scheduled eta (units of learning_rate), <= .max",
             [schedule](Config& c) -> double& { return schedule(c).params.min; })
-      .Real("learning_rate_schedule.max", positive, "highest scheduled eta and the starting one, >= .min",
+      .Real("learning_rate_schedule.max", positive, "highest scheduled eta (and by default the starting one), >= .min",
             [schedule](Config& c) -> double& { return schedule(c).params.max; })
+      .Real("learning_rate_schedule.initial", ConfigRange::NonNegative(),
+            "starting eta, in [.min, .max]; 0 = .max (a run that starts with no learned model)",
+            [schedule](Config& c) -> double& { return schedule(c).params.initial; })
       .Real("learning_rate_schedule.fall_time_sec", positive,
             "time constant of eta's geometric fall toward .min while the model looks accurate [s]",
             [schedule](Config& c) -> double& { return schedule(c).params.fall_time_sec; })

@@ -153,6 +153,26 @@ TEST(LearningRateScheduleTest, AStepUpOfTheResidualJumpsBackToTheMaximumWhenTheF
   EXPECT_EQ(run.rises, 1);
 }
 
+TEST(LearningRateScheduleTest, AnInitialRateStartsTheFallThereAndAJumpStillGoesToTheMaximum) {
+  auto p = TestParams();
+  p.initial = 0.3;                          // in [min 0.1, max 0.9]
+  constexpr int kStep = 100, kTicks = 160;  // joint 0's residual steps from 1 to 3 at the update of tick kStep
+  const Signal desired = [](std::int64_t k) { return Eigen::Vector2d(k + 1 >= kStep ? 3.0 : 1.0, 1.0); };
+  const ScheduleRun run = RunSchedule(p, kTicks, desired, Constant(0.0, 0.0));
+  EXPECT_EQ(run.eta[0], Eigen::Vector2d::Constant(0.3));
+  for (int k = 1; k < kStep; ++k) {  // the closed-form fall from 0.3, floored at min
+    const double expected = std::max(p.min, 0.3 * std::exp(-static_cast<double>(k - 1) * kDt / p.fall_time_sec));
+    for (int j = 0; j < kJoints; ++j) EXPECT_NEAR(run.eta[k][j], expected, 1e-12 * expected) << "tick " << k;
+  }
+  EXPECT_EQ(run.eta.back()[0], p.max);  // the step is a sudden change: max, not the initial rate
+  EXPECT_EQ(run.eta.back()[1], p.min);
+  EXPECT_EQ(run.rises, 1);
+  // At the minimum from the start: nothing to fall, held there until a change.
+  p.initial = p.min;
+  const ScheduleRun low = RunSchedule(p, 50, Constant(1.0, 1.0), Constant(0.0, 0.0));
+  for (const auto& eta : low.eta) EXPECT_EQ(eta, Eigen::Vector2d::Constant(p.min));
+}
+
 TEST(LearningRateScheduleTest, ExtremeAndNonFiniteInputsKeepEtaWithinItsBoundsAndAreCounted) {
   const auto p = TestParams();
   constexpr int kTicks = 300;
@@ -249,6 +269,10 @@ TEST(LearningRateScheduleTest, ParametersOutOfRangeAreRefusedNamingThem) {
   EXPECT_TRUE(refused([](P& p) { p.slow_time_sec = 0.03; }, {"slow_time_sec", "> fast_time_sec"}));
   EXPECT_TRUE(refused([](P& p) { p.rise_ratio = 0.5; }, {"rise_ratio", ">= 1"}));
   EXPECT_TRUE(refused([](P& p) { p.variance_threshold = 1.5; }, {"variance_threshold", "(0, 1]"}));
+  EXPECT_TRUE(refused([](P& p) { p.initial = 0.05; }, {"initial", "[min, max]", "0.05"}));
+  EXPECT_TRUE(refused([](P& p) { p.initial = 1.0; }, {"initial", "[min, max]"}));
+  EXPECT_TRUE(refused([](P& p) { p.initial = kNaN; }, {"initial", "[min, max]"}));
+  EXPECT_TRUE(refused([](P& p) { p.initial = -0.5; }, {"initial", "0 (= max)"}));
   EXPECT_TRUE(testing::ThrowsWithMessage<std::invalid_argument>([] { LearningRateSchedule(0, TestParams(), kDt); },
                                                                 {"num_joints", ">= 1"}));
   EXPECT_TRUE(testing::ThrowsWithMessage<std::invalid_argument>(

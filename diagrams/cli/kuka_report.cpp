@@ -11,6 +11,7 @@
 
 #include "diagrams/cli/report_cells.h"
 #include "diagrams/cli/run_record_reader.h"
+#include "diagrams/cli/sweep_settings.h"
 #include "diagrams/cli/sweep_summary.h"
 #include "diagrams/cli/unfinished_runs.h"
 #include "diagrams/kuka/kuka_config_schema.h"
@@ -36,10 +37,11 @@ const PaperRow* PaperRowFor(double rate) {
 }
 
 /// One of Tables II/III: rows learning rate x variant, columns policies; ours, then the paper's.
-std::string Table(const std::string& title, const std::vector<KukaRunResult>& results, bool offsets) {
+std::string Table(const std::string& title, const std::vector<const KukaRunResult*>& results, bool offsets) {
   std::set<double, std::greater<double>> rates;
   std::map<std::tuple<double, int, int>, FinishedMean> cells;  // (rate, variant, policy)
-  for (const KukaRunResult& r : results) {
+  for (const KukaRunResult* run : results) {
+    const KukaRunResult& r = *run;
     rates.insert(r.config.learning_rate);
     cells[{r.config.learning_rate, static_cast<int>(r.config.variant), r.config.policy}].Add(
         offsets ? r.mean_abs_offset : r.tracking_error_acceleration, r.status.ok());
@@ -171,14 +173,31 @@ KukaRunResult KukaRunFromRecord(const nlohmann::ordered_json& record, const Kuka
 
 std::string KukaTableMarkdown(const KukaScenarioFile& file, const std::vector<KukaRunResult>& results) {
   std::string out = fmt::format("# {}\n\n", file.name) + FinishedRunsNote(results);
-  out += Table("Table II: acceleration tracking error [rad/s^2], mean over time, joints and seeds", results, false);
-  out += "\n";
-  out += Table("Table III: mean abs offset w [N m], mean over time, joints and seeds", results, true);
+  // One pair of tables per setting of the swept keys the tables do not lay out (none: a single pair).
+  const std::vector<SweepSetting> settings =
+      GroupRunsBySetting(KukaConfigSchema(), file.sweep, {"policy", "learning_rate", "variant", "seed"}, results);
+  const bool labelled = !settings.front().label.empty();
+  std::vector<std::string> run_setting(results.size());
+  for (std::size_t s = 0; s < settings.size(); ++s) {
+    std::vector<const KukaRunResult*> runs;
+    for (std::size_t i : settings[s].runs) {
+      runs.push_back(&results[i]);
+      run_setting[i] = settings[s].label;
+    }
+    if (labelled) out += fmt::format("{}## Setting: {}\n\n", s > 0 ? "\n" : "", settings[s].label);
+    out += Table("Table II: acceleration tracking error [rad/s^2], mean over time, joints and seeds", runs, false);
+    out += "\n";
+    out += Table("Table III: mean abs offset w [N m], mean over time, joints and seeds", runs, true);
+  }
+  out += labelled ? "\n## Runs\n\n| setting | policy" : "\n## Runs\n\n| policy";
   out +=
-      "\n## Runs\n\n| policy | variant | learning rate | seed | acc. error | acc. error (measured) | mean abs w | "
-      "mean abs Psi | switches | timeouts | limit violations | real-time factor |\n";
-  out += "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const KukaRunResult& r : results) {
+      " | variant | learning rate | seed | acc. error | acc. error (measured) | mean abs w | mean abs Psi | switches | "
+      "timeouts | limit violations | real-time factor |\n";
+  out += labelled ? "|---|" : "|";
+  out += "---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const KukaRunResult& r = results[i];
+    if (labelled) out += "| " + run_setting[i] + " ";
     out +=
         fmt::format("| {} | {} | {:g} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2f} |\n", r.config.policy,
                     VariantName(r.config.variant), r.config.learning_rate,

@@ -28,6 +28,8 @@ KukaRunResult KukaRunFromRecord(const nlohmann::ordered_json& record, const Kuka
 
 /// Markdown: our Tables II (acceleration tracking error) and III (mean |w|), policies I-IV by learning
 /// rate and variant, means over the seeds, beside the paper's simulated columns; then the per-run table.
+/// A sweep over other keys too (e.g. `sweep.gp.kappa`) gets one pair of tables per setting of those keys,
+/// each under "## Setting: key = value, ...", and a "setting" column in the per-run table.
 std::string KukaTableMarkdown(const KukaScenarioFile& file, const std::vector<KukaRunResult>& results);
 
 }  // namespace idlearn

@@ -11,6 +11,7 @@
 
 #include "diagrams/cli/report_cells.h"
 #include "diagrams/cli/run_record_reader.h"
+#include "diagrams/cli/sweep_settings.h"
 #include "diagrams/cli/sweep_summary.h"
 #include "diagrams/cli/unfinished_runs.h"
 #include "diagrams/planar/planar_config_schema.h"
@@ -89,12 +90,16 @@ PlanarRunResult PlanarRunFromRecord(const nlohmann::ordered_json& record, const 
   return r;
 }
 
-std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<PlanarRunResult>& results) {
-  std::string out = fmt::format("# {}\n\n", file.name) + FinishedRunsNote(results);
+namespace {
+
+/// Table I, the Fig. 2 data and the mean |w| tables of `results`.
+std::string SettingTables(const std::vector<const PlanarRunResult*>& results) {
+  std::string out;
   std::set<double> noises, rates;
   std::map<std::pair<double, int>, FinishedMean> error, offset;  // (noise, variant) -> mean over rates and seeds
   std::map<std::pair<double, int>, FinishedMean> error_by_rate, offset_by_rate;  // (rate, variant), noise <= 1e-3
-  for (const PlanarRunResult& r : results) {
+  for (const PlanarRunResult* run : results) {
+    const PlanarRunResult& r = *run;
     const int v = static_cast<int>(r.config.variant);
     const bool ok = r.status.ok();
     noises.insert(r.config.noise_std);
@@ -146,7 +151,8 @@ std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<Plan
 
   // Mean |w| per learning rate at each noise level (the Fig. 2 claim, level by level).
   std::map<std::pair<double, double>, std::array<FinishedMean, 3>> offset_by_rate_noise;
-  for (const PlanarRunResult& r : results) {
+  for (const PlanarRunResult* run : results) {
+    const PlanarRunResult& r = *run;
     offset_by_rate_noise[{r.config.learning_rate, r.config.noise_std}][static_cast<int>(r.config.variant)].Add(
         r.mean_abs_offset, r.status.ok());
   }
@@ -172,6 +178,22 @@ std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<Plan
   for (auto it = noises.rbegin(); it != noises.rend(); ++it) {
     out +=
         fmt::format("| {:g} | {} | {} |\n", *it, MeanCell(offset[{*it, kConst}], 4), MeanCell(offset[{*it, kGp}], 4));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<PlanarRunResult>& results) {
+  std::string out = fmt::format("# {}\n\n", file.name) + FinishedRunsNote(results);
+  // One set of tables per setting of the swept keys the tables do not lay out (none: a single set).
+  const std::vector<SweepSetting> settings =
+      GroupRunsBySetting(PlanarConfigSchema(), file.sweep, {"variant", "noise_std", "learning_rate", "seed"}, results);
+  for (std::size_t s = 0; s < settings.size(); ++s) {
+    std::vector<const PlanarRunResult*> runs;
+    for (std::size_t i : settings[s].runs) runs.push_back(&results[i]);
+    if (!settings[s].label.empty()) out += fmt::format("{}## Setting: {}\n\n", s > 0 ? "\n" : "", settings[s].label);
+    out += SettingTables(runs);
   }
   return out;
 }

@@ -27,7 +27,9 @@ PlanarRunResult PlanarRunFromRecord(const nlohmann::ordered_json& record, const 
 
 /// Markdown: Table I (tracking error per noise level, averaged over learning rates and seeds, CONST vs
 /// GP+CONST, with the paper's values), the Fig. 2 data (per learning rate, averaged over noise <= 1e-3)
-/// and the mean offsets per learning rate and noise level.
+/// and the mean offsets per learning rate and noise level. A sweep over other keys too (e.g.
+/// `sweep.gp.kappa`) gets one set of these tables per setting of those keys, each under
+/// "## Setting: key = value, ...".
 std::string TableMarkdown(const PlanarScenarioFile& file, const std::vector<PlanarRunResult>& results);
 
 }  // namespace idlearn

@@ -40,11 +40,11 @@ TEST(LearningRateScheduleKeysTest, ValuesReachTheConfigAndTheScheduleIsOffByDefa
   EXPECT_FALSE(kuka.learning_rate_schedule.enabled);
   EXPECT_EQ(kuka.learning_rate_schedule.params.min, 0.01);  // Tables II/III's grid of rates
   EXPECT_EQ(kuka.learning_rate_schedule.params.max, 0.2);
-  const PlanarConfig set =
-      FirstPlanarRun({"learning_rate_schedule.enabled=true", "learning_rate_schedule.min=0.2",
-                      "learning_rate_schedule.max=0.7", "learning_rate_schedule.fall_time_sec=2",
-                      "learning_rate_schedule.fast_time_sec=0.1", "learning_rate_schedule.slow_time_sec=3",
-                      "learning_rate_schedule.rise_ratio=6", "learning_rate_schedule.variance_threshold=0.25"});
+  const PlanarConfig set = FirstPlanarRun(
+      {"learning_rate_schedule.enabled=true", "learning_rate_schedule.min=0.2", "learning_rate_schedule.max=0.7",
+       "learning_rate_schedule.fall_time_sec=2", "learning_rate_schedule.fast_time_sec=0.1",
+       "learning_rate_schedule.slow_time_sec=3", "learning_rate_schedule.rise_ratio=6",
+       "learning_rate_schedule.variance_threshold=0.25", "learning_rate_schedule.initial=0.3"});
   const LearningRateSchedule::Params& p = set.learning_rate_schedule.params;
   EXPECT_TRUE(set.learning_rate_schedule.enabled);
   EXPECT_EQ(p.min, 0.2);
@@ -54,6 +54,8 @@ TEST(LearningRateScheduleKeysTest, ValuesReachTheConfigAndTheScheduleIsOffByDefa
   EXPECT_EQ(p.slow_time_sec, 3.0);
   EXPECT_EQ(p.rise_ratio, 6.0);
   EXPECT_EQ(p.variance_threshold, 0.25);
+  EXPECT_EQ(p.initial, 0.3);
+  EXPECT_EQ(planar.learning_rate_schedule.params.initial, 0.0);  // 0: start at max
   EXPECT_EQ(FirstKukaRun({"learning_rate_schedule.enabled=true", "learning_rate_schedule.max=0.3"})
                 .learning_rate_schedule.params.max,
             0.3);
@@ -78,6 +80,12 @@ TEST(LearningRateScheduleKeysTest, BadValuesAreRefusedNamingTheKeyAndTheRange) {
                       {"learning_rate_schedule.min", "(0.5)", "<= learning_rate_schedule.max (0.2)"}));
   EXPECT_TRUE(refused({"learning_rate_schedule.fast_time_sec=2"},  // above the default slow 1 s
                       {"learning_rate_schedule.slow_time_sec", "(1)", "> learning_rate_schedule.fast_time_sec (2)"}));
+  EXPECT_TRUE(refused({"learning_rate_schedule.initial=-1"}, {"learning_rate_schedule.initial", "[0, inf)"}));
+  EXPECT_TRUE(refused({"learning_rate_schedule.initial=0.05"},  // below the default min 0.1
+                      {"learning_rate_schedule.initial", "(0.05)",
+                       "[learning_rate_schedule.min, "
+                       "learning_rate_schedule.max] = [0.1, 0.9]"}));
+  EXPECT_TRUE(refused({"learning_rate_schedule.initial=2"}, {"learning_rate_schedule.initial", "(2)"}));
   // Checked when off too: a sweep that turns the schedule on cannot fail in a run.
   EXPECT_TRUE(refused({"learning_rate_schedule.enabled=false", "learning_rate_schedule.min=1"},
                       {"learning_rate_schedule.min", "(1)", "learning_rate_schedule.max (0.9)"}));
@@ -126,7 +134,7 @@ TEST_F(LearningRateScheduleProgramTest, ABadValueExitsWithTwoAndHelpListsEveryKe
   const testing::Invocation help = Invoke({"run", "--help"});
   EXPECT_EQ(help.exit_code, 0) << help.err;
   for (const char* key : {"enabled", "min", "max", "fall_time_sec", "fast_time_sec", "slow_time_sec", "rise_ratio",
-                          "variance_threshold"}) {
+                          "variance_threshold", "initial"}) {
     EXPECT_NE(help.out.find(std::string("learning_rate_schedule.") + key), std::string::npos) << key;
   }
 }
