@@ -1,7 +1,8 @@
 // The GP's solver-level work of one control tick (SquaredExponentialGp and UpdateSmoothedHyperparameters,
 // no framework): squared distances of the data window, one smoothed hyperparameter update (1 gradient step)
 // and one prediction, for windows of N in {25, 50, 100} points and inputs of dimension D = 6 (q, qdot, qddot
-// of a 2-joint arm) or D = 21 (7 joints); and its components (Fit, gradient, distance matrix) for attribution.
+// of a 2-joint arm) or D = 21 (7 joints); the 7-joint arm's whole GP step (BM_GpSevenJointTick, N in
+// {50, 200}); and its components (Fit, gradient, distance matrix) for attribution.
 // BM_GpFitChangedPoint is the amortised mode's tick between hyperparameter steps (O(N^2) fit updates of 1 or 7
 // joints, N in {200, 1000}) over a fixed 100 iterations, the unit to compare builds by under callgrind.
 // Each other benchmark repeats 5 times and reports mean / median / stddev / max; the window slides along a
@@ -115,6 +116,31 @@ void BM_GpPlanarTick(benchmark::State& state) {
   }
 }
 
+/// The paper's mode for the 7-joint arm, solver level: one shared distance matrix of the window (D = 21), then
+/// for each of the 7 joints one smoothed hyperparameter update (Fit and gradient at N points) and a prediction.
+void BM_GpSevenJointTick(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  constexpr int kJoints = 7;
+  const Trajectory trajectory = MakeTrajectory(3 * kJoints, n + kSlidingSteps + 1);
+  const HyperparameterUpdateSettings settings = BenchSettings();
+  std::vector<SquaredExponentialGp> gps(kJoints, SquaredExponentialGp(n));
+  std::vector<GpHyperparameters> smoothed(kJoints, GpHyperparameters{0.1, 0.5, 2.0});
+  Eigen::MatrixXd distances(n, n);
+  Eigen::VectorXd to_query(n);
+  int window = 0;
+  for (auto _ : state) {
+    const auto inputs = trajectory.inputs.middleCols(window, n);
+    SquaredExponentialGp::ComputeSquaredDistances(inputs, distances);
+    SquaredExponentialGp::ComputeSquaredDistancesToPoint(inputs, trajectory.inputs.col(window + n), to_query);
+    for (int j = 0; j < kJoints; ++j) {
+      UpdateSmoothedHyperparameters(distances, trajectory.targets.col(j).segment(window, n), settings, &smoothed[j],
+                                    &gps[j]);
+      benchmark::DoNotOptimize(gps[j].Predict(to_query));
+    }
+    window = (window + 1) % kSlidingSteps;
+  }
+}
+
 /// Components, for attribution: Fit alone, gradient alone, distance matrix alone.
 void BM_GpFit(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
@@ -197,6 +223,7 @@ void Configure(benchmark::internal::Benchmark* benchmark) {
 
 BENCHMARK(BM_GpJointTick)->ArgNames({"N", "D"})->ArgsProduct({{25, 50, 100}, {6, 21}})->Apply(Configure);
 BENCHMARK(BM_GpPlanarTick)->ArgName("N")->Arg(25)->Arg(50)->Arg(100)->Apply(Configure);
+BENCHMARK(BM_GpSevenJointTick)->ArgName("N")->Arg(50)->Arg(200)->Apply(Configure);
 BENCHMARK(BM_GpFit)->ArgName("N")->Arg(25)->Arg(50)->Arg(100)->Apply(Configure);
 BENCHMARK(BM_GpGradient)->ArgName("N")->Arg(25)->Arg(50)->Arg(100)->Apply(Configure);
 BENCHMARK(BM_GpFitChangedPoint)
