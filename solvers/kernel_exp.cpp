@@ -4,8 +4,14 @@
 #include <cstdint>
 #include <cstring>
 
+#include "solvers/factor_update_kernels.h"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define IDLEARN_KERNEL_EXP_AVX2 1
 #endif
 
 namespace idlearn {
@@ -83,23 +89,94 @@ inline __m128d PacketKernelExp(__m128d x) {
 }
 #endif
 
+#if defined(IDLEARN_KERNEL_EXP_AVX2)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // 32-byte vectors between avx2 functions: always inlined
+/// kC[i] + kC[i + 1] r, four lanes.
+__attribute__((target("avx2"), always_inline)) inline __m256d PairKernelExp4(int i, __m256d r) {
+  return _mm256_add_pd(_mm256_set1_pd(kC[i]), _mm256_mul_pd(_mm256_set1_pd(kC[i + 1]), r));
+}
+
+/// Four lanes of PacketKernelExp: the same operations (target "avx2" enables no FMA), so the same bits.
+__attribute__((target("avx2"), always_inline)) inline __m256d PacketKernelExp4(__m256d x) {
+  const __m256d shifter = _mm256_set1_pd(kShifter);
+  const __m256d shifted = _mm256_add_pd(_mm256_mul_pd(x, _mm256_set1_pd(kLog2E)), shifter);
+  const __m256d k = _mm256_sub_pd(shifted, shifter);
+  const __m256d r = _mm256_sub_pd(_mm256_sub_pd(x, _mm256_mul_pd(k, _mm256_set1_pd(kLn2High))),
+                                  _mm256_mul_pd(k, _mm256_set1_pd(kLn2Low)));
+  const __m256d r2 = _mm256_mul_pd(r, r);
+  const __m256d r4 = _mm256_mul_pd(r2, r2);
+  const __m256d r8 = _mm256_mul_pd(r4, r4);
+  const __m256d e0 = PairKernelExp4(4, r), e1 = PairKernelExp4(6, r), e2 = PairKernelExp4(8, r);
+  const __m256d e3 = PairKernelExp4(10, r), e4 = PairKernelExp4(12, r);
+  const __m256d q = _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(e0, _mm256_mul_pd(e1, r2)),
+                                                _mm256_mul_pd(_mm256_add_pd(e2, _mm256_mul_pd(e3, r2)), r4)),
+                                  _mm256_mul_pd(e4, r8));
+  __m256d p = _mm256_add_pd(_mm256_mul_pd(q, r), _mm256_set1_pd(kC[3]));
+  p = _mm256_add_pd(_mm256_mul_pd(p, r), _mm256_set1_pd(kC[2]));
+  p = _mm256_add_pd(_mm256_mul_pd(p, r), _mm256_set1_pd(kC[1]));
+  p = _mm256_add_pd(_mm256_mul_pd(p, r), _mm256_set1_pd(kC[0]));
+  const __m256i bits = _mm256_slli_epi64(_mm256_add_epi64(_mm256_castpd_si256(shifted), _mm256_set1_epi64x(1023)), 52);
+  const __m256d result = _mm256_mul_pd(p, _mm256_castsi256_pd(bits));
+  const __m256d flushed = _mm256_cmp_pd(x, _mm256_set1_pd(kKernelExpFlushExponent), _CMP_LT_OS);
+  return _mm256_andnot_pd(flushed, result);  // flush to 0
+}
+
+/// The array form eight (then four) at a time; lanes with positive or NaN exponents take ScalarKernelExp.
+__attribute__((target("avx2"))) void KernelExpAvx2(const double* x, double* out, int n) {
+  int i = 0;
+  const __m256d zero = _mm256_setzero_pd();
+  for (; i + 8 <= n; i += 8) {
+    const __m256d a = _mm256_loadu_pd(x + i);
+    const __m256d b = _mm256_loadu_pd(x + i + 4);
+    if (_mm256_movemask_pd(_mm256_or_pd(_mm256_cmp_pd(a, zero, _CMP_NLE_US), _mm256_cmp_pd(b, zero, _CMP_NLE_US))) !=
+        0) {
+      for (int m = i; m < i + 8; ++m) out[m] = ScalarKernelExp(x[m]);
+      continue;
+    }
+    _mm256_storeu_pd(out + i, PacketKernelExp4(a));
+    _mm256_storeu_pd(out + i + 4, PacketKernelExp4(b));
+  }
+  for (; i + 4 <= n; i += 4) {
+    const __m256d a = _mm256_loadu_pd(x + i);
+    if (_mm256_movemask_pd(_mm256_cmp_pd(a, zero, _CMP_NLE_US)) != 0) {
+      for (int m = i; m < i + 4; ++m) out[m] = ScalarKernelExp(x[m]);
+      continue;
+    }
+    _mm256_storeu_pd(out + i, PacketKernelExp4(a));
+  }
+  for (; i < n; ++i) out[i] = ScalarKernelExp(x[i]);
+}
+#pragma GCC diagnostic pop
+#endif
+
 }  // namespace
 
 double KernelExp(double x) { return ScalarKernelExp(x); }
 
-void KernelExp(const double* x, double* out, int n) {
+void KernelExp(const double* x, double* out, int n, FactorKernelIsa isa) {
+#if defined(IDLEARN_KERNEL_EXP_AVX2)
+  if (isa != FactorKernelIsa::kBaseline && FactorKernelsUseAvx2()) {
+    KernelExpAvx2(x, out, n);
+    return;
+  }
+#else
+  (void)isa;
+#endif
   int i = 0;
 #if defined(__SSE2__)
   const __m128d zero = _mm_setzero_pd();
   for (; i + 4 <= n; i += 4) {
     const __m128d a = _mm_loadu_pd(x + i);
     const __m128d b = _mm_loadu_pd(x + i + 2);
-    _mm_storeu_pd(out + i, PacketKernelExp(a));
-    _mm_storeu_pd(out + i + 2, PacketKernelExp(b));
-    // Positive or NaN exponents (not from squared distances) take std::exp.
+    // Positive or NaN exponents (not from squared distances) take std::exp, read before `out` (maybe `x`)
+    // is written.
     if (_mm_movemask_pd(_mm_or_pd(_mm_cmpnle_pd(a, zero), _mm_cmpnle_pd(b, zero))) != 0) {
       for (int m = i; m < i + 4; ++m) out[m] = ScalarKernelExp(x[m]);
+      continue;
     }
+    _mm_storeu_pd(out + i, PacketKernelExp(a));
+    _mm_storeu_pd(out + i + 2, PacketKernelExp(b));
   }
 #endif
   for (; i < n; ++i) out[i] = ScalarKernelExp(x[i]);

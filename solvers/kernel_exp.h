@@ -2,6 +2,8 @@
 /// @file
 /// The exponential of the squared-exponential kernel, exp(-d / (2 lambda^2)), fast and vectorised.
 
+#include "solvers/factor_update_kernels.h"
+
 namespace idlearn {
 
 /// Exponents below this give exactly 0 from KernelExp: exp(-700) < 1e-304, so the kernel matrix and its
@@ -13,7 +15,8 @@ constexpr double kKernelExpFlushExponent = -700.0;
 /// below returns the same bits.
 double KernelExp(double x);
 
-/// out[i] = KernelExp(x[i]) for i < n (two at a time with SSE2 where available); `out` may equal `x`.
-void KernelExp(const double* x, double* out, int n);
+/// out[i] = KernelExp(x[i]) for i < n (two at a time with SSE2 where available, four with AVX2 where `isa`
+/// and the CPU allow, chosen as for the factor update's kernels); `out` may equal `x`.
+void KernelExp(const double* x, double* out, int n, FactorKernelIsa isa = FactorKernelIsa::kAuto);
 
 }  // namespace idlearn

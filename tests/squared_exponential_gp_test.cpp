@@ -167,6 +167,53 @@ TEST(SquaredExponentialGpTest, KernelExpIsExpToRoundingAndFlushesBelowMinus700) 
   EXPECT_EQ(KernelExp(0.0), 1.0);
 }
 
+TEST(SquaredExponentialGpTest, KernelExpArrayFormIsTheScalarsBitwiseOnEveryPathAndAtEdgeInputs) {
+  // Each edge input at each position of arrays whose lengths exercise every group (8, 4 and 2 lanes) and tail,
+  // among ordinary exponents; in place and not.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<double> edges{0.0,
+                                  -0.0,
+                                  -1e-300,
+                                  -std::numeric_limits<double>::denorm_min(),
+                                  1e-300,
+                                  kKernelExpFlushExponent,
+                                  std::nextafter(kKernelExpFlushExponent, -inf),
+                                  std::nextafter(kKernelExpFlushExponent, 0.0),
+                                  -745.2,
+                                  -1e308,
+                                  0.5,
+                                  700.0,
+                                  nan,
+                                  -nan,
+                                  inf,
+                                  -inf};
+  std::mt19937 rng(24);
+  std::uniform_real_distribution<double> exponents(-40.0, 0.0);
+  for (const int n : {1, 2, 3, 4, 5, 6, 7, 8, 9, 11, 12, 13, 15, 16, 17, 50, 127, 128, 129}) {
+    std::vector<double> base(n);
+    for (double& value : base) value = exponents(rng);
+    for (const double edge : edges) {
+      for (int at = 0; at < n; ++at) {
+        std::vector<double> x = base;
+        x[at] = edge;
+        std::vector<double> expected(n);
+        for (int i = 0; i < n; ++i) expected[i] = KernelExp(x[i]);
+        for (const FactorKernelIsa isa : {FactorKernelIsa::kAuto, FactorKernelIsa::kBaseline, FactorKernelIsa::kAvx2}) {
+          std::vector<double> out(n), in_place = x;
+          KernelExp(x.data(), out.data(), n, isa);
+          KernelExp(in_place.data(), in_place.data(), n, isa);
+          EXPECT_EQ(std::memcmp(out.data(), expected.data(), sizeof(double) * n), 0) << "n " << n << " edge " << edge;
+          EXPECT_EQ(std::memcmp(in_place.data(), expected.data(), sizeof(double) * n), 0)
+              << "n " << n << " edge " << edge;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(KernelExp(std::nextafter(kKernelExpFlushExponent, -inf)), 0.0);
+  EXPECT_GT(KernelExp(kKernelExpFlushExponent), 0.0);
+}
+
 TEST(SquaredExponentialGpTest, DistancesToOneWindowPointEqualItsColumnBitwise) {
   // What lets the GP block update one row and column of the distance matrix when the window slides.
   std::mt19937 rng(22);
