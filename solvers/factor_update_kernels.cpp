@@ -161,6 +161,123 @@ __attribute__((always_inline)) inline void SubtractPanelProduct(const double* a,
   SubtractProducts<V, 1>(a, stride, rows, 0, cols, rhs, out, ahead, true);
 }
 
+/// How a product's column block meets its result: res - c, res + c, or 0 + c (the first block of `res = A x`,
+/// which Eigen computes as res = 0, then res + c).
+enum class Accumulate { kSubtract, kAdd, kAssign };
+
+/// res - c or res + c, one lane.
+template <Accumulate kMode>
+__attribute__((always_inline)) inline double Combine(double res, double c) {
+  return kMode == Accumulate::kSubtract ? res - c : res + c;
+}
+
+/// Rows of one column block of a single product, res_i (op)= sum_j a(i, j) x_j (j0 <= j < j1, x_j at
+/// x[j * x_stride]): kVectors vectors of rows from `first`, the last one moved up to end at `rows` if it would
+/// pass it. Each row's sum starts at 0 and adds a(i, j) x_j in column order, as Eigen's product kernel does; a
+/// row that two vectors share gets the same bits from both.
+template <typename V, int kVectors, Accumulate kMode>
+__attribute__((always_inline)) inline void ProductRows(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows,
+                                                       std::ptrdiff_t first, std::ptrdiff_t j0, std::ptrdiff_t j1,
+                                                       const double* x, std::ptrdiff_t x_stride, double* res) {
+  constexpr std::ptrdiff_t kWidth = kLanes<V>;
+  constexpr std::ptrdiff_t kLast = (kVectors - 1) * kWidth;
+  const std::ptrdiff_t last = first + kLast + kWidth > rows ? rows - kWidth : first + kLast;  // the last vector
+  V c[kVectors];
+#pragma GCC unroll 8
+  for (int v = 0; v < kVectors; ++v) c[v] = Splat<V>(0.0);
+  const double* column = a + j0 * stride;
+  const double* xj = x + j0 * x_stride;
+  for (std::ptrdiff_t j = j0; j < j1; ++j, column += stride, xj += x_stride) {
+    const V b = Splat<V>(*xj);
+#pragma GCC unroll 8
+    for (int v = 0; v + 1 < kVectors; ++v) c[v] = Load<V>(column + first + v * kWidth) * b + c[v];
+    c[kVectors - 1] = Load<V>(column + last) * b + c[kVectors - 1];
+  }
+  if (last < first) {  // one vector reaching back into rows already done: only its new rows
+    for (std::ptrdiff_t k = first - last; k < kWidth; ++k) {
+      res[last + k] = Combine<kMode>(kMode == Accumulate::kAssign ? 0.0 : res[last + k], c[0][k]);
+    }
+    return;
+  }
+  // All results from the old values before any store: the rows the last vector shares are stored twice, equal.
+  V out[kVectors];
+#pragma GCC unroll 8
+  for (int v = 0; v < kVectors; ++v) {
+    const std::ptrdiff_t at = v + 1 < kVectors ? first + v * kWidth : last;
+    const V old = kMode == Accumulate::kAssign ? Splat<V>(0.0) : Load<V>(res + at);
+    out[v] = kMode == Accumulate::kSubtract ? old - c[v] : old + c[v];
+  }
+#pragma GCC unroll 8
+  for (int v = 0; v < kVectors; ++v) Store<V>(res + (v + 1 < kVectors ? first + v * kWidth : last), out[v]);
+}
+
+/// One column block of a product for rows 0 <= i < rows (see ProductRows).
+template <typename V, Accumulate kMode>
+__attribute__((always_inline)) inline void ProductBlock(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows,
+                                                        std::ptrdiff_t j0, std::ptrdiff_t j1, const double* x,
+                                                        std::ptrdiff_t x_stride, double* res) {
+  constexpr std::ptrdiff_t kWidth = kLanes<V>;
+  constexpr std::ptrdiff_t kChunk = 8 * kWidth;  // 8 vectors of rows per pass over the columns, as Eigen
+  std::ptrdiff_t i = 0;
+  for (; i + kChunk <= rows; i += kChunk) ProductRows<V, 8, kMode>(a, stride, rows, i, j0, j1, x, x_stride, res);
+  if (i == rows) return;
+  if (rows < kWidth) {  // fewer rows than lanes: one at a time
+    for (; i < rows; ++i) {
+      double c = 0.0;
+      for (std::ptrdiff_t j = j0; j < j1; ++j) c += a[i + j * stride] * x[j * x_stride];
+      res[i] = Combine<kMode>(kMode == Accumulate::kAssign ? 0.0 : res[i], c);
+    }
+    return;
+  }
+  // The rest (1-8 vectors) in one pass, its last vector moved up to end at `rows`.
+  switch ((rows - i + kWidth - 1) / kWidth) {
+    case 1:
+      ProductRows<V, 1, kMode>(a, stride, rows, i, j0, j1, x, x_stride, res);
+      break;
+    case 2:
+      ProductRows<V, 2, kMode>(a, stride, rows, i, j0, j1, x, x_stride, res);
+      break;
+    case 3:
+      ProductRows<V, 3, kMode>(a, stride, rows, i, j0, j1, x, x_stride, res);
+      break;
+    case 4:
+      ProductRows<V, 4, kMode>(a, stride, rows, i, j0, j1, x, x_stride, res);
+      break;
+    case 5:
+      ProductRows<V, 5, kMode>(a, stride, rows, i, j0, j1, x, x_stride, res);
+      break;
+    case 6:
+      ProductRows<V, 6, kMode>(a, stride, rows, i, j0, j1, x, x_stride, res);
+      break;
+    case 7:
+      ProductRows<V, 7, kMode>(a, stride, rows, i, j0, j1, x, x_stride, res);
+      break;
+    default:
+      ProductRows<V, 8, kMode>(a, stride, rows, i, j0, j1, x, x_stride, res);
+      break;
+  }
+}
+
+/// res -= A x (kSubtract) or res = A x (kAssign) for the column-major rows x cols A, x_j at x[j * x_stride], in
+/// Eigen's column blocks (after the first, kAssign adds).
+template <typename V, Accumulate kMode>
+__attribute__((always_inline)) inline void AccumulateProduct(const double* a, std::ptrdiff_t stride,
+                                                             std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
+                                                             std::ptrdiff_t x_stride, double* res) {
+  const std::ptrdiff_t block = BlockColumns(stride, cols);
+  for (std::ptrdiff_t j0 = 0; j0 < cols; j0 += block) {
+    const std::ptrdiff_t j1 = j0 + block < cols ? j0 + block : cols;
+    if (kMode == Accumulate::kAssign && j0 > 0) {
+      ProductBlock<V, Accumulate::kAdd>(a, stride, rows, j0, j1, x, x_stride, res);
+    } else {
+      ProductBlock<V, kMode>(a, stride, rows, j0, j1, x, x_stride, res);
+    }
+  }
+  if (kMode == Accumulate::kAssign && cols == 0) {
+    for (std::ptrdiff_t i = 0; i < rows; ++i) res[i] = 0.0;
+  }
+}
+
 // Entry points, one per width.
 template <bool kForward>
 void RotateBaseline(double* column, double* w, double* d, double* forward, double forward_pivot, std::ptrdiff_t count,
@@ -170,6 +287,11 @@ void RotateBaseline(double* column, double* w, double* d, double* forward, doubl
 void SubtractTwoProductsBaseline(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
                                  const double* x, const double* y, double* u, double* v) {
   SubtractTwoProductsLanes<Lanes2>(a, stride, rows, cols, x, y, u, v);
+}
+template <Accumulate kMode>
+void AccumulateProductBaseline(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
+                               const double* x, std::ptrdiff_t x_stride, double* res) {
+  AccumulateProduct<Lanes2, kMode>(a, stride, rows, cols, x, x_stride, res);
 }
 void SubtractPanelProductBaseline(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
                                   const double* x, double* res, std::ptrdiff_t ahead) {
@@ -187,6 +309,12 @@ __attribute__((target("avx2"))) void SubtractTwoProductsAvx2(const double* a, st
                                                              std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
                                                              const double* y, double* u, double* v) {
   SubtractTwoProductsLanes<Lanes4>(a, stride, rows, cols, x, y, u, v);
+}
+template <Accumulate kMode>
+__attribute__((target("avx2"))) void AccumulateProductAvx2(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows,
+                                                           std::ptrdiff_t cols, const double* x,
+                                                           std::ptrdiff_t x_stride, double* res) {
+  AccumulateProduct<Lanes4, kMode>(a, stride, rows, cols, x, x_stride, res);
 }
 __attribute__((target("avx2"))) void SubtractPanelProductAvx2(const double* a, std::ptrdiff_t stride,
                                                               std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
@@ -360,6 +488,32 @@ void SubtractTwoProducts(const double* a, std::ptrdiff_t stride, std::ptrdiff_t 
   (void)isa;
 #endif
   SubtractTwoProductsBaseline(a, stride, rows, cols, x, y, u, v);
+}
+
+void SubtractProduct(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
+                     std::ptrdiff_t x_stride, double* u, FactorKernelIsa isa) {
+#if defined(IDLEARN_FACTOR_KERNELS_AVX2)
+  if (UseAvx2(isa)) {
+    AccumulateProductAvx2<Accumulate::kSubtract>(a, stride, rows, cols, x, x_stride, u);
+    return;
+  }
+#else
+  (void)isa;
+#endif
+  AccumulateProductBaseline<Accumulate::kSubtract>(a, stride, rows, cols, x, x_stride, u);
+}
+
+void AssignProduct(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
+                   double* u, FactorKernelIsa isa) {
+#if defined(IDLEARN_FACTOR_KERNELS_AVX2)
+  if (UseAvx2(isa)) {
+    AccumulateProductAvx2<Accumulate::kAssign>(a, stride, rows, cols, x, 1, u);
+    return;
+  }
+#else
+  (void)isa;
+#endif
+  AccumulateProductBaseline<Accumulate::kAssign>(a, stride, rows, cols, x, 1, u);
 }
 
 }  // namespace idlearn

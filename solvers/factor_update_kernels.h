@@ -1,9 +1,10 @@
 #pragma once
 /// @file
-/// The inner loops of SquaredExponentialGp's O(n^2) Cholesky factor update, vectorised with SSE2 (the
-/// default build) and, where the CPU has it, with AVX2 chosen at run time. Both paths do the same IEEE
-/// operations per entry in the same order (no fused multiply-add, no reordered sums), so they return the
-/// same bits as each other and as the scalar loops and Eigen expressions they replace.
+/// The inner loops of SquaredExponentialGp's O(n^2) Cholesky factor update and the matrix-vector products of
+/// its O(n^3) factorisation and gradient, vectorised with SSE2 (the default build) and, where the CPU has it,
+/// with AVX2 chosen at run time. Both paths do the same IEEE operations per entry in the same order (no fused
+/// multiply-add, no reordered sums), so they return the same bits as each other and as the scalar loops and
+/// Eigen expressions they replace.
 
 #include <cstddef>
 
@@ -41,6 +42,19 @@ void RotateBelowDiagonal(double* column, double* w, double* d, double* forward, 
 void SubtractTwoProducts(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
                          const double* x, const double* y, double* u, double* v,
                          FactorKernelIsa isa = FactorKernelIsa::kAuto);
+
+/// u -= A x for the column-major `rows` x `cols` matrix A (column stride `stride` >= rows), x_j read at
+/// x[j * x_stride] (a row of a column-major matrix, say). Each entry is summed as Eigen 3.4's
+/// `u.noalias() -= A * x` sums it (see SubtractTwoProducts; a strided x is read where it lies, which Eigen's
+/// column-major product does too), so the same bits when rows > 1 (callers keep Eigen's dot product for one row).
+void SubtractProduct(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
+                     std::ptrdiff_t x_stride, double* u, FactorKernelIsa isa = FactorKernelIsa::kAuto);
+
+/// u = A x for the column-major `rows` x `cols` matrix A (column stride `stride` >= rows) with Eigen 3.4's
+/// `u.noalias() = A * x` operations: u set to 0, then each column block's sum (blocks as in
+/// SubtractTwoProducts) added, so the same bits when rows > 1. u must not overlap A or x.
+void AssignProduct(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
+                   double* u, FactorKernelIsa isa = FactorKernelIsa::kAuto);
 
 /// Solves L x = b in place (b given in x) for the lower triangle of the column-major n x n factor L (column
 /// stride `stride`), with the operations and order of Eigen 3.4's `L.triangularView<Eigen::Lower>().solveInPlace(x)`

@@ -35,7 +35,9 @@ bool CholeskyInPlace(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Index first = 0) {
   const Eigen::Index n = a.rows();
   for (Eigen::Index j = first; j < n; ++j) {
     const Eigen::Index below = n - j;
-    if (j > 0) {
+    if (below > 1 && j > 0) {  // a.col(j).tail(below) -= a.block(j, 0, below, j) * a.row(j).head(j)^T
+      SubtractProduct(a.data() + j, a.outerStride(), below, j, a.data() + j, a.outerStride(), a.col(j).data() + j);
+    } else if (j > 0) {  // Eigen computes a one-row product as a dot product
       a.col(j).tail(below).noalias() -= a.block(j, 0, below, j) * a.row(j).head(j).transpose();
     }
     const double pivot = a(j, j);
@@ -482,7 +484,11 @@ Eigen::Vector3d SquaredExponentialGp::LogLikelihoodGradient() {
     }
     const auto l = slot.factor.col(j).segment(j + 1, below);
     auto z = inverse.col(j).segment(j + 1, below);
-    z.noalias() = inverse.block(j + 1, j + 1, below, below) * l;
+    if (below > 1) {  // z = Z2 l
+      AssignProduct(&inverse(j + 1, j + 1), inverse.outerStride(), below, below, l.data(), z.data());
+    } else {
+      z.noalias() = inverse.block(j + 1, j + 1, below, below) * l;
+    }
     z *= -inverse_pivot;
     inverse(j, j) = (inverse_pivot - l.dot(z)) * inverse_pivot;
     inverse.row(j).segment(j + 1, below) = z.transpose();
@@ -490,27 +496,41 @@ Eigen::Vector3d SquaredExponentialGp::LogLikelihoodGradient() {
 
   // With C = alpha alpha^T - K^-1 (symmetric) and K_f = sigma_f^2 E (E: the kernel's exponentials):
   //   d/dlog sigma_y = sigma_y^2 tr(C),  d/dlog sigma_f = tr(C K_f),  d/dlog lambda = tr(C (K_f .* D)) / (2 lambda^2).
+  // Two columns at a time (four independent sums, each in its row order, then added in column order: the
+  // bits of one column at a time).
   double trace_inverse = 0.0;
   double signal_sum = 0.0;
   double length_sum = 0.0;
-  for (Eigen::Index j = 0; j < n; ++j) {
+  const double* alphas = alpha.data();
+  const auto add_column = [&](Eigen::Index j, double column_signal, double column_length) {
     trace_inverse += inverse(j, j);
-    const double alpha_j = alpha(j);
-    signal_sum += 0.5 * (alpha_j * alpha_j - inverse(j, j)) * slot.kernel_exp(j, j);
-    const double* inverse_column = inverse.col(j).data();
-    const double* exps = slot.kernel_exp.col(j).data();
-    const double* distances = slot.distances.col(j).data();
-    const double* alphas = alpha.data();
-    double column_signal = 0.0;
-    double column_length = 0.0;
-    for (Eigen::Index i = j + 1; i < n; ++i) {
-      const double c = (alphas[i] * alpha_j - inverse_column[i]) * exps[i];
-      column_signal += c;
-      column_length += c * distances[i];
-    }
+    signal_sum += 0.5 * (alphas[j] * alphas[j] - inverse(j, j)) * slot.kernel_exp(j, j);
     signal_sum += column_signal;
     length_sum += column_length;
+  };
+  Eigen::Index j = 0;
+  for (; j + 1 < n; j += 2) {
+    const double alpha0 = alphas[j], alpha1 = alphas[j + 1];
+    const double *inverse0 = inverse.col(j).data(), *inverse1 = inverse.col(j + 1).data();
+    const double *exps0 = slot.kernel_exp.col(j).data(), *exps1 = slot.kernel_exp.col(j + 1).data();
+    const double *distances0 = slot.distances.col(j).data(), *distances1 = slot.distances.col(j + 1).data();
+    // C = alpha alpha^T - K^-1 below the diagonal times E, summed; row j + 1 is column j's alone.
+    const double first = (alphas[j + 1] * alpha0 - inverse0[j + 1]) * exps0[j + 1];
+    double signal0 = 0.0, length0 = 0.0, signal1 = 0.0, length1 = 0.0;
+    signal0 += first;
+    length0 += first * distances0[j + 1];
+    for (Eigen::Index i = j + 2; i < n; ++i) {
+      const double c0 = (alphas[i] * alpha0 - inverse0[i]) * exps0[i];
+      const double c1 = (alphas[i] * alpha1 - inverse1[i]) * exps1[i];
+      signal0 += c0;
+      length0 += c0 * distances0[i];
+      signal1 += c1;
+      length1 += c1 * distances1[i];
+    }
+    add_column(j, signal0, length0);
+    add_column(j + 1, signal1, length1);
   }
+  if (j < n) add_column(j, 0.0, 0.0);  // the last column has no rows below the diagonal
   // Off-diagonal entries count twice (C and the kernel are symmetric), the diagonal's D is 0.
   const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
   const double noise_variance = slot.theta.noise_std * slot.theta.noise_std;

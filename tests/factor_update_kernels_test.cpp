@@ -85,6 +85,86 @@ TEST(FactorUpdateKernelsTest, TwoProductsMatchEigensProductsBitwise) {
   }
 }
 
+// Row counts around every blocking branch and tail of both widths (chunks of 8 vectors, 1-7 vectors, an
+// overlapping last vector, fewer rows than lanes); column counts below and above Eigen's blocking threshold.
+const Eigen::Index kProductRows[] = {2,  3,  4,  5,  6,  7,  8,  9,  15,  16,  17,  23, 29,
+                                     31, 32, 33, 47, 50, 63, 64, 65, 127, 128, 129, 301};
+const Eigen::Index kProductCols[] = {1, 2, 3, 7, 8, 9, 16, 17, 50, 127, 128, 129, 300};
+
+TEST(FactorUpdateKernelsTest, StridedProductMatchesTheFactorisationsEigenProductBitwiseOnEveryPath) {
+  // The left-looking Cholesky step: column j below the diagonal less the rows below j times row j of L.
+  std::mt19937 rng(19);
+  for (const Eigen::Index stride : {700, 5000}) {
+    for (const Eigen::Index j : kProductCols) {
+      if (stride > 700 && j < 128) continue;  // the stride changes only the blocking of >= 128 columns
+      for (const Eigen::Index below : kProductRows) {
+        const Eigen::Index n = j + below;
+        if (n > stride) continue;
+        Eigen::MatrixXd storage = Eigen::MatrixXd::Zero(stride, j + 1);
+        for (Eigen::Index c = 0; c <= j; ++c) storage.col(c).head(n) = RandomVector(n, rng);
+        Eigen::MatrixXd reference_storage = storage;
+        Eigen::Ref<Eigen::MatrixXd> reference = reference_storage.topRows(n);
+        reference.col(j).tail(below).noalias() -=
+            reference.block(j, 0, below, j) * reference.row(j).head(j).transpose();
+        for (const FactorKernelIsa isa : {FactorKernelIsa::kAuto, FactorKernelIsa::kBaseline, FactorKernelIsa::kAvx2}) {
+          Eigen::MatrixXd result = storage;
+          SubtractProduct(result.data() + j, stride, below, j, result.data() + j, stride, result.col(j).data() + j,
+                          isa);
+          EXPECT_TRUE(SameBits(result.col(j), reference_storage.col(j)))
+              << "stride " << stride << " j " << j << " below " << below;
+        }
+      }
+    }
+  }
+}
+
+TEST(FactorUpdateKernelsTest, AssignedProductMatchesEigensProductBitwiseOnEveryPath) {
+  std::mt19937 rng(23);
+  // The gradient's product: z = Z2 l with Z2 the trailing block of K^-1 (a corner of a larger matrix).
+  for (const Eigen::Index below : kProductRows) {
+    Eigen::MatrixXd inverse_storage = Eigen::MatrixXd::Zero(below + 40, below + 40);
+    Eigen::MatrixXd factor_storage = Eigen::MatrixXd::Zero(below + 40, below + 40);
+    for (Eigen::Index c = 0; c <= below; ++c) {
+      inverse_storage.col(c).head(below + 1) = RandomVector(below + 1, rng);
+      factor_storage.col(c).head(below + 1) = RandomVector(below + 1, rng);
+    }
+    auto inverse = inverse_storage.topLeftCorner(below + 1, below + 1);
+    const auto l = factor_storage.col(0).segment(1, below);
+    Eigen::MatrixXd reference_storage = inverse_storage;
+    auto reference = reference_storage.topLeftCorner(below + 1, below + 1);
+    auto z = reference.col(0).segment(1, below);
+    z.noalias() = reference.block(1, 1, below, below) * l;
+    for (const FactorKernelIsa isa : {FactorKernelIsa::kAuto, FactorKernelIsa::kBaseline, FactorKernelIsa::kAvx2}) {
+      Eigen::MatrixXd result = inverse_storage;
+      AssignProduct(&result(1, 1), result.outerStride(), below, below, l.data(), result.col(0).data() + 1, isa);
+      EXPECT_TRUE(SameBits(result.col(0), reference_storage.col(0))) << "below " << below;
+    }
+    (void)inverse;
+  }
+  // Rectangular, with both strides' blocking; entries of zero size and sign included.
+  for (const Eigen::Index stride : {700, 5000}) {
+    for (const Eigen::Index cols : kProductCols) {
+      if (stride > 700 && cols < 128) continue;
+      for (const Eigen::Index rows : kProductRows) {
+        if (rows > stride) continue;
+        Eigen::MatrixXd storage = Eigen::MatrixXd::Zero(stride, cols);
+        for (Eigen::Index c = 0; c < cols; ++c) storage.col(c).head(rows) = RandomVector(rows, rng);
+        storage(0, 0) = -0.0;
+        const auto a = storage.topRows(rows);
+        Eigen::VectorXd x = RandomVector(cols, rng);
+        x(0) = 0.0;
+        Eigen::VectorXd reference(rows);
+        reference.noalias() = a * x;
+        for (const FactorKernelIsa isa : {FactorKernelIsa::kAuto, FactorKernelIsa::kBaseline, FactorKernelIsa::kAvx2}) {
+          Eigen::VectorXd u = RandomVector(rows, rng);
+          AssignProduct(storage.data(), stride, rows, cols, x.data(), u.data(), isa);
+          EXPECT_TRUE(SameBits(u, reference)) << "stride " << stride << " cols " << cols << " rows " << rows;
+        }
+      }
+    }
+  }
+}
+
 TEST(FactorUpdateKernelsTest, LowerSolveMatchesEigensSolveBitwiseOnEveryPath) {
   std::mt19937 rng(17);
   for (const Eigen::Index stride : {301, 5000}) {
