@@ -6,6 +6,7 @@ set(IDLEARN_BENCH_SMOKE_gp_tick_bench "BM_Gp(Reference|Block)Tick/joints:7/N:25/
 set(IDLEARN_BENCH_SMOKE_integrator_bench "BM_CoupledPendulums1ms/arkode")
 set(IDLEARN_BENCH_SMOKE_kuka_controller_tick_bench "BM_KukaControllerTick/GP\\+CONST/N:50/min_time")
 set(IDLEARN_BENCH_SMOKE_kuka_plant_bench "KukaPlantStep/arkode_dp_1e-7")
+set(IDLEARN_BENCH_SMOKE_memory_bandwidth_bench "BM_StreamRead$")
 set(IDLEARN_BENCH_SMOKE_planar_tick_bench "BM_PlanarTick/2")
 set(IDLEARN_BENCH_SMOKE_rbd_feedforward_bench "BM_RbdModelTorque")
 set(IDLEARN_BENCH_SMOKE_worker_pool_bench "BM_SevenJointTasksBackToBack")
