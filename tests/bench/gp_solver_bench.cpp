@@ -92,14 +92,14 @@ void BM_GpJointTick(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(accepted) / static_cast<double>(state.iterations()));
 }
 
-/// The planar arm's full tick: one shared distance matrix, then update + predict for both joints.
-void BM_GpPlanarTick(benchmark::State& state) {
+/// One tick of an arm's GPs in the paper's mode, solver level: one shared distance matrix of the window (D = 3
+/// joints), then for each joint one smoothed hyperparameter update (Fit and gradient at N points) and a prediction.
+void RunArmTick(benchmark::State& state, int joints) {
   const int n = static_cast<int>(state.range(0));
-  const int dimension = 3 * kJointsPlanar;
-  const Trajectory trajectory = MakeTrajectory(dimension, n + kSlidingSteps + 1);
+  const Trajectory trajectory = MakeTrajectory(3 * joints, n + kSlidingSteps + 1);
   const HyperparameterUpdateSettings settings = BenchSettings();
-  std::vector<SquaredExponentialGp> gps(kJointsPlanar, SquaredExponentialGp(n));
-  std::vector<GpHyperparameters> smoothed(kJointsPlanar, GpHyperparameters{0.1, 0.5, 2.0});
+  std::vector<SquaredExponentialGp> gps(joints, SquaredExponentialGp(n));
+  std::vector<GpHyperparameters> smoothed(joints, GpHyperparameters{0.1, 0.5, 2.0});
   Eigen::MatrixXd distances(n, n);
   Eigen::VectorXd to_query(n);
   int window = 0;
@@ -107,7 +107,7 @@ void BM_GpPlanarTick(benchmark::State& state) {
     const auto inputs = trajectory.inputs.middleCols(window, n);
     SquaredExponentialGp::ComputeSquaredDistances(inputs, distances);
     SquaredExponentialGp::ComputeSquaredDistancesToPoint(inputs, trajectory.inputs.col(window + n), to_query);
-    for (int j = 0; j < kJointsPlanar; ++j) {
+    for (int j = 0; j < joints; ++j) {
       UpdateSmoothedHyperparameters(distances, trajectory.targets.col(j).segment(window, n), settings, &smoothed[j],
                                     &gps[j]);
       benchmark::DoNotOptimize(gps[j].Predict(to_query));
@@ -116,30 +116,11 @@ void BM_GpPlanarTick(benchmark::State& state) {
   }
 }
 
-/// The paper's mode for the 7-joint arm, solver level: one shared distance matrix of the window (D = 21), then
-/// for each of the 7 joints one smoothed hyperparameter update (Fit and gradient at N points) and a prediction.
-void BM_GpSevenJointTick(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  constexpr int kJoints = 7;
-  const Trajectory trajectory = MakeTrajectory(3 * kJoints, n + kSlidingSteps + 1);
-  const HyperparameterUpdateSettings settings = BenchSettings();
-  std::vector<SquaredExponentialGp> gps(kJoints, SquaredExponentialGp(n));
-  std::vector<GpHyperparameters> smoothed(kJoints, GpHyperparameters{0.1, 0.5, 2.0});
-  Eigen::MatrixXd distances(n, n);
-  Eigen::VectorXd to_query(n);
-  int window = 0;
-  for (auto _ : state) {
-    const auto inputs = trajectory.inputs.middleCols(window, n);
-    SquaredExponentialGp::ComputeSquaredDistances(inputs, distances);
-    SquaredExponentialGp::ComputeSquaredDistancesToPoint(inputs, trajectory.inputs.col(window + n), to_query);
-    for (int j = 0; j < kJoints; ++j) {
-      UpdateSmoothedHyperparameters(distances, trajectory.targets.col(j).segment(window, n), settings, &smoothed[j],
-                                    &gps[j]);
-      benchmark::DoNotOptimize(gps[j].Predict(to_query));
-    }
-    window = (window + 1) % kSlidingSteps;
-  }
-}
+/// The planar arm's full tick (2 joints).
+void BM_GpPlanarTick(benchmark::State& state) { RunArmTick(state, kJointsPlanar); }
+
+/// The paper's mode for the 7-joint arm (D = 21).
+void BM_GpSevenJointTick(benchmark::State& state) { RunArmTick(state, 7); }
 
 /// Components, for attribution: Fit alone, gradient alone, distance matrix alone.
 void BM_GpFit(benchmark::State& state) {
