@@ -324,25 +324,11 @@ __attribute__((target("avx2"))) void SubtractPanelProductAvx2(const double* a, s
 #endif
 #pragma GCC diagnostic pop
 
-bool UseAvx2(FactorKernelIsa isa) {
-  if (isa == FactorKernelIsa::kBaseline) return false;
-  return FactorKernelsUseAvx2();
-}
-
 }  // namespace
-
-bool FactorKernelsUseAvx2() {
-#if defined(IDLEARN_FACTOR_KERNELS_AVX2)
-  static const bool supported = __builtin_cpu_supports("avx2");
-  return supported;
-#else
-  return false;
-#endif
-}
 
 void RotateBelowDiagonal(double* column, double* w, double* d, double* forward, double forward_pivot,
                          std::ptrdiff_t count, const PlaneRotation& update, const PlaneRotation& downdate,
-                         const double* next, FactorKernelIsa isa) {
+                         const double* next, KernelIsa isa) {
 #if defined(IDLEARN_FACTOR_KERNELS_AVX2)
   if (UseAvx2(isa)) {
     if (forward != nullptr) {
@@ -362,7 +348,7 @@ void RotateBelowDiagonal(double* column, double* w, double* d, double* forward, 
   }
 }
 
-void SolveLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t n, double* x, FactorKernelIsa isa) {
+void SolveLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t n, double* x, KernelIsa isa) {
   const bool avx2 = UseAvx2(isa);
   for (std::ptrdiff_t pi = 0; pi < n; pi += kPanel) {
     const std::ptrdiff_t width = n - pi < kPanel ? n - pi : kPanel;
@@ -478,7 +464,7 @@ void SolveTransposedLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t
 }
 
 void SubtractTwoProducts(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
-                         const double* x, const double* y, double* u, double* v, FactorKernelIsa isa) {
+                         const double* x, const double* y, double* u, double* v, KernelIsa isa) {
 #if defined(IDLEARN_FACTOR_KERNELS_AVX2)
   if (UseAvx2(isa)) {
     SubtractTwoProductsAvx2(a, stride, rows, cols, x, y, u, v);
@@ -491,7 +477,7 @@ void SubtractTwoProducts(const double* a, std::ptrdiff_t stride, std::ptrdiff_t 
 }
 
 void SubtractProduct(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
-                     std::ptrdiff_t x_stride, double* u, FactorKernelIsa isa) {
+                     std::ptrdiff_t x_stride, double* u, KernelIsa isa) {
 #if defined(IDLEARN_FACTOR_KERNELS_AVX2)
   if (UseAvx2(isa)) {
     AccumulateProductAvx2<Accumulate::kSubtract>(a, stride, rows, cols, x, x_stride, u);
@@ -504,7 +490,7 @@ void SubtractProduct(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows
 }
 
 void AssignProduct(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
-                   double* u, FactorKernelIsa isa) {
+                   double* u, KernelIsa isa) {
 #if defined(IDLEARN_FACTOR_KERNELS_AVX2)
   if (UseAvx2(isa)) {
     AccumulateProductAvx2<Accumulate::kAssign>(a, stride, rows, cols, x, 1, u);

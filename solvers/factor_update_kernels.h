@@ -8,6 +8,8 @@
 
 #include <cstddef>
 
+#include "solvers/kernel_isa.h"
+
 namespace idlearn {
 
 /// The cosine, sine and 1 / cosine of one rotation of the factor update.
@@ -17,13 +19,6 @@ struct PlaneRotation {
   double inverse_cos;
 };
 
-/// Which instruction set a kernel uses: kAuto picks AVX2 if the CPU supports it (checked once), else SSE2.
-/// The explicit choices exist for tests; kAvx2 falls back to kBaseline where AVX2 is unavailable.
-enum class FactorKernelIsa { kAuto, kBaseline, kAvx2 };
-
-/// True if kAuto runs the AVX2 versions on this CPU.
-bool FactorKernelsUseAvx2();
-
 /// One column of the factor update's sweep, for each of the `count` entries i below the diagonal:
 /// u = (l_i + s_u w_i) / c_u, w_i = c_u w_i - s_u u (the Givens update by w), then
 /// l_i = (u - s_d d_i) / c_d, d_i = c_d d_i - s_d l_i (the hyperbolic downdate by d); with `forward` not
@@ -32,7 +27,7 @@ bool FactorKernelsUseAvx2();
 /// sweep's stream from memory overlaps its arithmetic.
 void RotateBelowDiagonal(double* column, double* w, double* d, double* forward, double forward_pivot,
                          std::ptrdiff_t count, const PlaneRotation& update, const PlaneRotation& downdate,
-                         const double* next, FactorKernelIsa isa = FactorKernelIsa::kAuto);
+                         const double* next, KernelIsa isa = KernelIsa::kAuto);
 
 /// u -= A x and v -= A y for the column-major `rows` x `cols` matrix A (column stride `stride` >= rows), A
 /// read once. Each entry is summed as Eigen 3.4's matrix-vector product `u.noalias() -= A * x` sums it
@@ -40,28 +35,26 @@ void RotateBelowDiagonal(double* column, double* w, double* d, double* forward, 
 /// summed in column order from 0, then subtracted), so both results are bitwise those of two Eigen products
 /// when rows > 1 (Eigen computes a single row as a dot product; callers keep Eigen for that case).
 void SubtractTwoProducts(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
-                         const double* x, const double* y, double* u, double* v,
-                         FactorKernelIsa isa = FactorKernelIsa::kAuto);
+                         const double* x, const double* y, double* u, double* v, KernelIsa isa = KernelIsa::kAuto);
 
 /// u -= A x for the column-major `rows` x `cols` matrix A (column stride `stride` >= rows), x_j read at
 /// x[j * x_stride] (a row of a column-major matrix, say). Each entry is summed as Eigen 3.4's
 /// `u.noalias() -= A * x` sums it (see SubtractTwoProducts; a strided x is read where it lies, which Eigen's
 /// column-major product does too), so the same bits when rows > 1 (callers keep Eigen's dot product for one row).
 void SubtractProduct(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
-                     std::ptrdiff_t x_stride, double* u, FactorKernelIsa isa = FactorKernelIsa::kAuto);
+                     std::ptrdiff_t x_stride, double* u, KernelIsa isa = KernelIsa::kAuto);
 
 /// u = A x for the column-major `rows` x `cols` matrix A (column stride `stride` >= rows) with Eigen 3.4's
 /// `u.noalias() = A * x` operations: u set to 0, then each column block's sum (blocks as in
 /// SubtractTwoProducts) added, so the same bits when rows > 1. u must not overlap A or x.
 void AssignProduct(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
-                   double* u, FactorKernelIsa isa = FactorKernelIsa::kAuto);
+                   double* u, KernelIsa isa = KernelIsa::kAuto);
 
 /// Solves L x = b in place (b given in x) for the lower triangle of the column-major n x n factor L (column
 /// stride `stride`), with the operations and order of Eigen 3.4's `L.triangularView<Eigen::Lower>().solveInPlace(x)`
 /// (panels of 8 columns: within a panel column by column, below it each row's products summed from the
 /// panel's first column, then subtracted), so the same bits; each panel prefetches the next one's columns.
-void SolveLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t n, double* x,
-                FactorKernelIsa isa = FactorKernelIsa::kAuto);
+void SolveLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t n, double* x, KernelIsa isa = KernelIsa::kAuto);
 
 /// Solves L^T x = b in place (b given in x) for the lower triangle of the column-major n x n factor L (column
 /// stride `stride`), with the operations and order of Eigen 3.4's

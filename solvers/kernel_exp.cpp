@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "solvers/factor_update_kernels.h"
+#include "solvers/kernel_isa.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -154,9 +154,9 @@ __attribute__((target("avx2"))) void KernelExpAvx2(const double* x, double* out,
 
 double KernelExp(double x) { return ScalarKernelExp(x); }
 
-void KernelExp(const double* x, double* out, int n, FactorKernelIsa isa) {
+void KernelExp(const double* x, double* out, int n, KernelIsa isa) {
 #if defined(IDLEARN_KERNEL_EXP_AVX2)
-  if (isa != FactorKernelIsa::kBaseline && FactorKernelsUseAvx2()) {
+  if (UseAvx2(isa)) {
     KernelExpAvx2(x, out, n);
     return;
   }

@@ -2,7 +2,7 @@
 /// @file
 /// The exponential of the squared-exponential kernel, exp(-d / (2 lambda^2)), fast and vectorised.
 
-#include "solvers/factor_update_kernels.h"
+#include "solvers/kernel_isa.h"
 
 namespace idlearn {
 
@@ -17,6 +17,6 @@ double KernelExp(double x);
 
 /// out[i] = KernelExp(x[i]) for i < n (two at a time with SSE2 where available, four with AVX2 where `isa`
 /// and the CPU allow, chosen as for the factor update's kernels); `out` may equal `x`.
-void KernelExp(const double* x, double* out, int n, FactorKernelIsa isa = FactorKernelIsa::kAuto);
+void KernelExp(const double* x, double* out, int n, KernelIsa isa = KernelIsa::kAuto);
 
 }  // namespace idlearn

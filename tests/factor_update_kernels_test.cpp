@@ -46,7 +46,7 @@ TEST(FactorUpdateKernelsTest, RotationMatchesTheScalarLoopBitwiseOnEveryPath) {
     for (const bool with_forward : {false, true}) {
       Eigen::VectorXd ref_column = column, ref_w = w, ref_d = d, ref_forward = forward;
       ScalarRotate(ref_column, ref_w, ref_d, with_forward ? &ref_forward : nullptr, 0.37, update, downdate);
-      for (const FactorKernelIsa isa : {FactorKernelIsa::kAuto, FactorKernelIsa::kBaseline, FactorKernelIsa::kAvx2}) {
+      for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2}) {
         Eigen::VectorXd c = column, ww = w, dd = d, f = forward;
         RotateBelowDiagonal(c.data(), ww.data(), dd.data(), with_forward ? f.data() : nullptr, 0.37, count, update,
                             downdate, count > 0 ? next.data() : nullptr, isa);
@@ -74,7 +74,7 @@ TEST(FactorUpdateKernelsTest, TwoProductsMatchEigensProductsBitwise) {
         Eigen::VectorXd ref_u = u0, ref_v = v0;
         ref_u.noalias() -= a * x;
         ref_v.noalias() -= a * y;
-        for (const FactorKernelIsa isa : {FactorKernelIsa::kAuto, FactorKernelIsa::kBaseline, FactorKernelIsa::kAvx2}) {
+        for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2}) {
           Eigen::VectorXd u = u0, v = v0;
           SubtractTwoProducts(a.data(), stride, rows, cols, x.data(), y.data(), u.data(), v.data(), isa);
           EXPECT_TRUE(SameBits(u, ref_u)) << "stride " << stride << " cols " << cols << " rows " << rows;
@@ -106,7 +106,7 @@ TEST(FactorUpdateKernelsTest, StridedProductMatchesTheFactorisationsEigenProduct
         Eigen::Ref<Eigen::MatrixXd> reference = reference_storage.topRows(n);
         reference.col(j).tail(below).noalias() -=
             reference.block(j, 0, below, j) * reference.row(j).head(j).transpose();
-        for (const FactorKernelIsa isa : {FactorKernelIsa::kAuto, FactorKernelIsa::kBaseline, FactorKernelIsa::kAvx2}) {
+        for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2}) {
           Eigen::MatrixXd result = storage;
           SubtractProduct(result.data() + j, stride, below, j, result.data() + j, stride, result.col(j).data() + j,
                           isa);
@@ -134,7 +134,7 @@ TEST(FactorUpdateKernelsTest, AssignedProductMatchesEigensProductBitwiseOnEveryP
     auto reference = reference_storage.topLeftCorner(below + 1, below + 1);
     auto z = reference.col(0).segment(1, below);
     z.noalias() = reference.block(1, 1, below, below) * l;
-    for (const FactorKernelIsa isa : {FactorKernelIsa::kAuto, FactorKernelIsa::kBaseline, FactorKernelIsa::kAvx2}) {
+    for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2}) {
       Eigen::MatrixXd result = inverse_storage;
       AssignProduct(&result(1, 1), result.outerStride(), below, below, l.data(), result.col(0).data() + 1, isa);
       EXPECT_TRUE(SameBits(result.col(0), reference_storage.col(0))) << "below " << below;
@@ -155,7 +155,7 @@ TEST(FactorUpdateKernelsTest, AssignedProductMatchesEigensProductBitwiseOnEveryP
         x(0) = 0.0;
         Eigen::VectorXd reference(rows);
         reference.noalias() = a * x;
-        for (const FactorKernelIsa isa : {FactorKernelIsa::kAuto, FactorKernelIsa::kBaseline, FactorKernelIsa::kAvx2}) {
+        for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2}) {
           Eigen::VectorXd u = RandomVector(rows, rng);
           AssignProduct(storage.data(), stride, rows, cols, x.data(), u.data(), isa);
           EXPECT_TRUE(SameBits(u, reference)) << "stride " << stride << " cols " << cols << " rows " << rows;
@@ -178,7 +178,7 @@ TEST(FactorUpdateKernelsTest, LowerSolveMatchesEigensSolveBitwiseOnEveryPath) {
       b(0) = 0.0;  // Eigen skips the column of a zero entry
       Eigen::VectorXd reference = b;
       factor.triangularView<Eigen::Lower>().solveInPlace(reference);
-      for (const FactorKernelIsa isa : {FactorKernelIsa::kAuto, FactorKernelIsa::kBaseline, FactorKernelIsa::kAvx2}) {
+      for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2}) {
         Eigen::VectorXd x = b;
         SolveLower(storage.data(), stride, n, x.data(), isa);
         EXPECT_TRUE(SameBits(x, reference)) << "stride " << stride << " n " << n;
