@@ -85,6 +85,75 @@ __attribute__((always_inline)) inline void Rotate(double* column, double* w, dou
   }
 }
 
+/// A column's rotation splatted: cos, sin, 1 / cos of the update; the same of the downdate; the pivot.
+template <typename V>
+__attribute__((always_inline)) inline void SplatColumnRotation(const ColumnRotation& c, V (&r)[7]) {
+  r[0] = Splat<V>(c.update.cos);
+  r[1] = Splat<V>(c.update.sin);
+  r[2] = Splat<V>(c.update.inverse_cos);
+  r[3] = Splat<V>(c.downdate.cos);
+  r[4] = Splat<V>(c.downdate.sin);
+  r[5] = Splat<V>(c.downdate.inverse_cos);
+  r[6] = Splat<V>(c.forward_pivot);
+}
+
+/// One column's step on entries already in registers (RotateStep's operations, in its order); `entry`
+/// becomes the column's new entry.
+template <typename V, bool kForward>
+__attribute__((always_inline)) inline void StepInRegisters(V& entry, V& w, V& d, V& forward, const V (&r)[7]) {
+  const V after_update = (entry + r[1] * w) * r[2];
+  w = r[0] * w - r[1] * after_update;
+  entry = (after_update - r[4] * d) * r[5];
+  d = r[3] * d - r[4] * entry;
+  if (kForward) forward = forward - r[6] * entry;
+}
+
+/// Two consecutive columns' steps for the lanes of V at offset i: w, d and forward loaded and stored once.
+template <typename V, bool kForward>
+__attribute__((always_inline)) inline void RotatePairStep(double* first, double* second, double* w, double* d,
+                                                          double* forward, std::ptrdiff_t i, const V (&a)[7],
+                                                          const V (&b)[7]) {
+  V wi = Load<V>(w + i), di = Load<V>(d + i), fi{};
+  if (kForward) fi = Load<V>(forward + i);
+  V first_entry = Load<V>(first + i), second_entry = Load<V>(second + i);
+  StepInRegisters<V, kForward>(first_entry, wi, di, fi, a);
+  StepInRegisters<V, kForward>(second_entry, wi, di, fi, b);
+  Store<V>(first + i, first_entry);
+  Store<V>(second + i, second_entry);
+  Store<V>(w + i, wi);
+  Store<V>(d + i, di);
+  if (kForward) Store<V>(forward + i, fi);
+}
+
+template <typename V, bool kForward>
+__attribute__((always_inline)) inline void RotatePair(double* first, double* second, double* w, double* d,
+                                                      double* forward, std::ptrdiff_t count,
+                                                      const ColumnRotation& first_rotation,
+                                                      const ColumnRotation& second_rotation, const double* next_first,
+                                                      const double* next_second) {
+  V a[7], b[7];
+  SplatColumnRotation<V>(first_rotation, a);
+  SplatColumnRotation<V>(second_rotation, b);
+  const double* ahead_first = next_first != nullptr ? next_first : first;  // else a harmless prefetch
+  const double* ahead_second = next_second != nullptr ? next_second : second;
+  std::ptrdiff_t i = 0;
+  for (; i + kLineDoubles <= count; i += kLineDoubles) {
+    __builtin_prefetch(ahead_first + i, 0, 3);
+    __builtin_prefetch(ahead_second + i, 0, 3);
+#pragma GCC unroll 4
+    for (std::ptrdiff_t k = 0; k < kLineDoubles; k += kLanes<V>)
+      RotatePairStep<V, kForward>(first, second, w, d, forward, i + k, a, b);
+  }
+  for (; i + kLanes<V> <= count; i += kLanes<V>) RotatePairStep<V, kForward>(first, second, w, d, forward, i, a, b);
+  if (i < count) {  // the scalar loop of Rotate, one column after the other
+    const double* none = nullptr;
+    Rotate<V, kForward>(first + i, w + i, d + i, forward + (kForward ? i : 0), first_rotation.forward_pivot, count - i,
+                        first_rotation.update, first_rotation.downdate, none);
+    Rotate<V, kForward>(second + i, w + i, d + i, forward + (kForward ? i : 0), second_rotation.forward_pivot,
+                        count - i, second_rotation.update, second_rotation.downdate, none);
+  }
+}
+
 /// Eigen 3.4's column blocking of a column-major matrix-vector product (GeneralMatrixVector.h).
 std::ptrdiff_t BlockColumns(std::ptrdiff_t stride, std::ptrdiff_t cols) {
   return cols < 128 ? cols : (stride * static_cast<std::ptrdiff_t>(sizeof(double)) < 32000 ? 16 : 4);
@@ -284,6 +353,12 @@ void RotateBaseline(double* column, double* w, double* d, double* forward, doubl
                     const PlaneRotation& update, const PlaneRotation& downdate, const double* next) {
   Rotate<Lanes2, kForward>(column, w, d, forward, forward_pivot, count, update, downdate, next);
 }
+template <bool kForward>
+void RotatePairBaseline(double* first, double* second, double* w, double* d, double* forward, std::ptrdiff_t count,
+                        const ColumnRotation& a, const ColumnRotation& b, const double* next_first,
+                        const double* next_second) {
+  RotatePair<Lanes2, kForward>(first, second, w, d, forward, count, a, b, next_first, next_second);
+}
 void SubtractTwoProductsBaseline(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
                                  const double* x, const double* y, double* u, double* v) {
   SubtractTwoProductsLanes<Lanes2>(a, stride, rows, cols, x, y, u, v);
@@ -304,6 +379,13 @@ __attribute__((target("avx2"))) void RotateAvx2(double* column, double* w, doubl
                                                 double forward_pivot, std::ptrdiff_t count, const PlaneRotation& update,
                                                 const PlaneRotation& downdate, const double* next) {
   Rotate<Lanes4, kForward>(column, w, d, forward, forward_pivot, count, update, downdate, next);
+}
+template <bool kForward>
+__attribute__((target("avx2"))) void RotatePairAvx2(double* first, double* second, double* w, double* d,
+                                                    double* forward, std::ptrdiff_t count, const ColumnRotation& a,
+                                                    const ColumnRotation& b, const double* next_first,
+                                                    const double* next_second) {
+  RotatePair<Lanes4, kForward>(first, second, w, d, forward, count, a, b, next_first, next_second);
 }
 __attribute__((target("avx2"))) void SubtractTwoProductsAvx2(const double* a, std::ptrdiff_t stride,
                                                              std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
@@ -345,6 +427,33 @@ void RotateBelowDiagonal(double* column, double* w, double* d, double* forward, 
     RotateBaseline<true>(column, w, d, forward, forward_pivot, count, update, downdate, next);
   } else {
     RotateBaseline<false>(column, w, d, forward, forward_pivot, count, update, downdate, next);
+  }
+}
+
+void RotateTwoColumnsBelowDiagonal(double* first, double* second, double* w, double* d, double* forward,
+                                   std::ptrdiff_t count, const ColumnRotation& first_rotation,
+                                   const ColumnRotation& second_rotation, const double* next_first,
+                                   const double* next_second, KernelIsa isa) {
+#if defined(IDLEARN_FACTOR_KERNELS_AVX2)
+  if (UseAvx2(isa)) {
+    if (forward != nullptr) {
+      RotatePairAvx2<true>(first, second, w, d, forward, count, first_rotation, second_rotation, next_first,
+                           next_second);
+    } else {
+      RotatePairAvx2<false>(first, second, w, d, forward, count, first_rotation, second_rotation, next_first,
+                            next_second);
+    }
+    return;
+  }
+#else
+  (void)isa;
+#endif
+  if (forward != nullptr) {
+    RotatePairBaseline<true>(first, second, w, d, forward, count, first_rotation, second_rotation, next_first,
+                             next_second);
+  } else {
+    RotatePairBaseline<false>(first, second, w, d, forward, count, first_rotation, second_rotation, next_first,
+                              next_second);
   }
 }
 

@@ -29,6 +29,24 @@ void RotateBelowDiagonal(double* column, double* w, double* d, double* forward, 
                          std::ptrdiff_t count, const PlaneRotation& update, const PlaneRotation& downdate,
                          const double* next, KernelIsa isa = KernelIsa::kAuto);
 
+/// One column's rotations of the sweep and its forward pivot (see RotateBelowDiagonal).
+struct ColumnRotation {
+  PlaneRotation update;
+  PlaneRotation downdate;
+  double forward_pivot;
+};
+
+/// Two consecutive columns of the sweep in one pass: for each of the `count` entries i (the rows below both
+/// diagonals), first column `first`'s step with `first_rotation`, then column `second`'s with
+/// `second_rotation`, each as RotateBelowDiagonal does it (forward may be null; the pivots are then unused).
+/// Every entry sees the same operations in the same order as two RotateBelowDiagonal calls, so the same bits,
+/// while w, d and forward are read and written once for both columns. `next_first` and `next_second` (may be
+/// null) are prefetched alongside: the next two columns' entries.
+void RotateTwoColumnsBelowDiagonal(double* first, double* second, double* w, double* d, double* forward,
+                                   std::ptrdiff_t count, const ColumnRotation& first_rotation,
+                                   const ColumnRotation& second_rotation, const double* next_first,
+                                   const double* next_second, KernelIsa isa = KernelIsa::kAuto);
+
 /// u -= A x and v -= A y for the column-major `rows` x `cols` matrix A (column stride `stride` >= rows), A
 /// read once. Each entry is summed as Eigen 3.4's matrix-vector product `u.noalias() -= A * x` sums it
 /// (columns in blocks of `cols` if cols < 128, else 16 if stride * 8 < 32000, else 4; each block's products

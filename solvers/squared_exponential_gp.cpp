@@ -316,10 +316,14 @@ bool SquaredExponentialGp::UpdateFactorForChangedPoint(Eigen::Index n, Eigen::In
     v *= 1.0 / diagonal;
   }
   // One sweep over the columns of L_BB: a rank-1 update by w (Givens) then a downdate by v (hyperbolic).
-  // v is copied: column s must keep it.
+  // v is copied: column s must keep it. Columns go in pairs: a pair's first column steps its first entry alone,
+  // which fixes the second column's rotation, and then both columns step the rows below them in one pass.
   auto d = scratch_.head(below);
   d = v;
-  for (Eigen::Index k = 0; k < below; ++k) {
+  const bool with_forward = targets != nullptr;
+  // Column c = s + 1 + k's rotation from its diagonal and w_k, d_k (every earlier column applied); sets its
+  // diagonal and, with targets, z_c. False if the downdate would not leave the factor positive definite.
+  const auto rotation_at = [&](Eigen::Index k, ColumnRotation* rotation) {
     const Eigen::Index c = s + 1 + k;
     const double l = factor(c, c);
     const double updated = std::hypot(l, w(k));
@@ -329,18 +333,35 @@ bool SquaredExponentialGp::UpdateFactorForChangedPoint(Eigen::Index n, Eigen::In
     const double downdated = std::sqrt(downdated_squared);
     const double cos_downdate = downdated / updated, sin_downdate = d(k) / updated;
     factor(c, c) = downdated;
-    const double inverse_cos_update = 1.0 / cos_update, inverse_cos_downdate = 1.0 / cos_downdate;
-    // With targets, each entry of column c takes its step of the forward substitution as soon as it is final.
-    double* forward_below = nullptr;
-    if (targets != nullptr) {
+    rotation->update = PlaneRotation{cos_update, sin_update, 1.0 / cos_update};
+    rotation->downdate = PlaneRotation{cos_downdate, sin_downdate, 1.0 / cos_downdate};
+    rotation->forward_pivot = 0.0;
+    if (with_forward) {
       forward(c) /= downdated;
-      forward_below = forward.data() + c + 1;
+      rotation->forward_pivot = forward(c);
     }
-    RotateBelowDiagonal(factor.col(c).data() + c + 1, w.data() + k + 1, d.data() + k + 1, forward_below,
-                        targets != nullptr ? forward(c) : 0.0, below - k - 1,
-                        PlaneRotation{cos_update, sin_update, inverse_cos_update},
-                        PlaneRotation{cos_downdate, sin_downdate, inverse_cos_downdate},
-                        c + 1 < n ? factor.col(c + 1).data() + c + 1 : nullptr);
+    return true;
+  };
+  // Entries from row `row` of column c and of w, d and z (z only with targets).
+  const auto column_at = [&](Eigen::Index c, Eigen::Index row) { return factor.col(c).data() + row; };
+  const auto forward_at = [&](Eigen::Index row) { return with_forward ? forward.data() + row : nullptr; };
+  const Eigen::Index base = s + 1;  // w_k, d_k belong to row base + k
+  for (Eigen::Index k = 0; k < below;) {
+    const Eigen::Index c = base + k;
+    ColumnRotation first;
+    if (!rotation_at(k, &first)) return false;
+    if (k + 1 == below) break;  // the last column: nothing below its diagonal
+    RotateBelowDiagonal(column_at(c, c + 1), w.data() + k + 1, d.data() + k + 1, forward_at(c + 1), first.forward_pivot,
+                        1, first.update, first.downdate, nullptr);
+    ColumnRotation second;
+    if (!rotation_at(k + 1, &second)) return false;
+    const Eigen::Index rows = below - k - 2;  // rows c + 2 .. n - 1
+    if (rows > 0) {
+      RotateTwoColumnsBelowDiagonal(
+          column_at(c, c + 2), column_at(c + 1, c + 2), w.data() + k + 2, d.data() + k + 2, forward_at(c + 2), rows,
+          first, second, c + 2 < n ? column_at(c + 2, c + 3) : nullptr, c + 3 < n ? column_at(c + 3, c + 4) : nullptr);
+    }
+    k += 2;
   }
   return true;
 }

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cstring>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace idlearn {
@@ -54,6 +55,39 @@ TEST(FactorUpdateKernelsTest, RotationMatchesTheScalarLoopBitwiseOnEveryPath) {
         EXPECT_TRUE(SameBits(ww, ref_w)) << "count " << count;
         EXPECT_TRUE(SameBits(dd, ref_d)) << "count " << count;
         EXPECT_TRUE(SameBits(f, ref_forward)) << "count " << count;
+      }
+    }
+  }
+}
+
+TEST(FactorUpdateKernelsTest, TwoColumnRotationMatchesTwoScalarLoopsBitwiseOnEveryPath) {
+  std::mt19937 rng(5);
+  const ColumnRotation first{{0.8, 0.6, 1.0 / 0.8}, {0.9, 0.3, 1.0 / 0.9}, 0.37};
+  const ColumnRotation second{{0.6, 0.8, 1.0 / 0.6}, {0.95, 0.2, 1.0 / 0.95}, -1.25};
+  for (const Eigen::Index count : {0, 1, 2, 3, 4, 5, 7, 8, 9, 15, 16, 17, 31, 64, 257}) {
+    const Eigen::VectorXd a = RandomVector(count, rng), b = RandomVector(count, rng);
+    const Eigen::VectorXd w = RandomVector(count, rng), d = RandomVector(count, rng);
+    const Eigen::VectorXd forward = RandomVector(count, rng), next = RandomVector(count + 1, rng);
+    for (const bool with_forward : {false, true}) {
+      // The reference: column `first` over all entries, then column `second`, one entry at a time.
+      Eigen::VectorXd ref_a = a, ref_b = b, ref_w = w, ref_d = d, ref_forward = forward;
+      Eigen::VectorXd* ref_f = with_forward ? &ref_forward : nullptr;
+      ScalarRotate(ref_a, ref_w, ref_d, ref_f, first.forward_pivot, first.update, first.downdate);
+      ScalarRotate(ref_b, ref_w, ref_d, ref_f, second.forward_pivot, second.update, second.downdate);
+      for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2}) {
+        for (const bool with_next : {false, true}) {
+          Eigen::VectorXd aa = a, bb = b, ww = w, dd = d, f = forward;
+          RotateTwoColumnsBelowDiagonal(aa.data(), bb.data(), ww.data(), dd.data(), with_forward ? f.data() : nullptr,
+                                        count, first, second, with_next ? next.data() : nullptr,
+                                        with_next ? next.data() + 1 : nullptr, isa);
+          const std::string where = "count " + std::to_string(count) + (with_forward ? " with" : " without") +
+                                    " forward, isa " + std::to_string(static_cast<int>(isa));
+          EXPECT_TRUE(SameBits(aa, ref_a)) << where;
+          EXPECT_TRUE(SameBits(bb, ref_b)) << where;
+          EXPECT_TRUE(SameBits(ww, ref_w)) << where;
+          EXPECT_TRUE(SameBits(dd, ref_d)) << where;
+          EXPECT_TRUE(SameBits(f, ref_forward)) << where;
+        }
       }
     }
   }
