@@ -85,6 +85,9 @@ SquaredExponentialGp::SquaredExponentialGp(int capacity) : capacity_(capacity) {
     slot.alpha = Eigen::VectorXd::Zero(capacity);
     slot.forward = Eigen::VectorXd::Zero(capacity);
     slot.targets = Eigen::VectorXd::Zero(capacity);
+    slot.stale_rows = Eigen::VectorXi::Zero(capacity);
+    slot.row_is_stale = Eigen::VectorXi::Zero(capacity);
+    slot.column_stamps = Eigen::Matrix<std::int64_t, Eigen::Dynamic, 1>::Zero(capacity);
   }
   inverse_ = Eigen::MatrixXd::Zero(capacity, capacity);
   scratch_ = Eigen::VectorXd::Zero(capacity);
@@ -123,6 +126,7 @@ void SquaredExponentialGp::ComputeSquaredDistancesToPoint(const Eigen::Ref<const
 
 Eigen::Index SquaredExponentialGp::RefreshKernelExp(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances,
                                                     Eigen::Index reusable_size, FitSlot& slot) {
+  SyncStaleRows(slot);
   const Eigen::Index n = squared_distances.rows();
   const double scale = -0.5 / (slot.theta.length_scale * slot.theta.length_scale);
   const Eigen::Index memo = slot.exp_scale == scale ? std::min<Eigen::Index>(slot.exp_size, n) : 0;
@@ -261,10 +265,28 @@ bool SquaredExponentialGp::Fit(const Eigen::Ref<const Eigen::MatrixXd>& squared_
   return FinishFit(targets, jitter, slot);
 }
 
-double SquaredExponentialGp::FactorRow(Eigen::Index s, FitSlot& slot) {
+void SquaredExponentialGp::SyncStaleRows(FitSlot& slot) {
+  for (int k = 0; k < slot.stale_count; ++k) {
+    const int p = slot.stale_rows(k);
+    const std::int64_t stamp = slot.column_stamps(p);
+    for (Eigen::Index c = 0; c < p; ++c) {
+      if (slot.column_stamps(c) > stamp) continue;  // column c, written later, holds the pair below its diagonal
+      slot.distances(p, c) = slot.distances(c, p);
+      slot.kernel_exp(p, c) = slot.kernel_exp(c, p);
+    }
+    slot.row_is_stale(p) = 0;
+  }
+  slot.stale_count = 0;
+}
+
+double SquaredExponentialGp::FactorRow(Eigen::Index s, FitSlot& slot, bool from_column) {
   const double signal_variance = slot.theta.signal_std * slot.theta.signal_std;
   auto row = scratch_.head(s);
-  for (Eigen::Index c = 0; c < s; ++c) row(c) = signal_variance * slot.kernel_exp(s, c);
+  if (from_column) {
+    row = signal_variance * slot.kernel_exp.col(s).head(s);
+  } else {
+    for (Eigen::Index c = 0; c < s; ++c) row(c) = signal_variance * slot.kernel_exp(s, c);
+  }
   SolveLower(slot.factor.data(), slot.factor.outerStride(), s, row.data());  // row = L_AA^-1 k_s
   slot.factor.row(s).head(s) = row.transpose();
   return signal_variance * slot.kernel_exp(s, s) + slot.theta.noise_std * slot.theta.noise_std - row.squaredNorm();
@@ -280,7 +302,7 @@ bool SquaredExponentialGp::UpdateFactorForChangedPoint(Eigen::Index n, Eigen::In
   const Eigen::Index below = n - s - 1;
   auto w = old_column_.head(below);
   w = factor.col(s).segment(s + 1, below);
-  const double pivot = FactorRow(s, slot);
+  const double pivot = FactorRow(s, slot, true);
   if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
   const double diagonal = std::sqrt(pivot);
   factor(s, s) = diagonal;
@@ -386,14 +408,21 @@ bool SquaredExponentialGp::FitChangedPoint(const Eigen::Ref<const Eigen::MatrixX
   // Row and column `changed_point` of D and of the kernel's exponentials.
   const Eigen::Index s = changed_point;
   const double scale = slot.exp_scale;
-  auto row_exps = scratch_.head(s);  // the strided row gathered, for the vectorised exponential
-  for (Eigen::Index c = 0; c < s; ++c) {
-    slot.distances(s, c) = squared_distances(s, c);
-    row_exps(c) = scale * squared_distances(s, c);
-  }
-  KernelExp(row_exps.data(), row_exps.data(), static_cast<int>(s));
-  for (Eigen::Index c = 0; c < s; ++c) slot.kernel_exp(s, c) = row_exps(c);
+  // Row s left of the diagonal goes into column s above it (the same pairs, one contiguous column instead of
+  // a cache line per entry); the row itself is marked stale and copied over before the lower triangles are
+  // next read (a full fit or the gradient).
   double* exps = slot.kernel_exp.col(s).data();
+  double* distance_column = slot.distances.col(s).data();
+  for (Eigen::Index c = 0; c < s; ++c) {
+    distance_column[c] = squared_distances(s, c);
+    exps[c] = scale * distance_column[c];
+  }
+  KernelExp(exps, exps, static_cast<int>(s));
+  slot.column_stamps(s) = ++slot.last_stamp;
+  if (s > 0 && slot.row_is_stale(s) == 0) {
+    slot.row_is_stale(s) = 1;
+    slot.stale_rows(slot.stale_count++) = static_cast<int>(s);
+  }
   for (Eigen::Index i = s; i < n; ++i) {
     slot.distances(i, s) = squared_distances(i, s);
     exps[i] = scale * squared_distances(i, s);
@@ -486,6 +515,7 @@ double SquaredExponentialGp::CheckpointLogMarginalLikelihoodWithJitter(const Eig
 }
 
 Eigen::Vector3d SquaredExponentialGp::LogLikelihoodGradient() {
+  SyncStaleRows(slots_[current_]);
   const FitSlot& slot = Current();
   const Eigen::Index n = slot.size;
   if (n == 0) throw std::logic_error("SquaredExponentialGp::LogLikelihoodGradient: no successful fit");

@@ -158,6 +158,16 @@ class SquaredExponentialGp {
     double data_fit = 0.0;                ///< y^T alpha.
     double jitter = 0.0;                  ///< Jitter added to the diagonal.
     int updates_since_factorisation = 0;  ///< O(n^2) factor updates since the last full factorisation.
+    /// FitChangedPoint writes a point's whole column of kernel_exp and distances (contiguous; the part above
+    /// the diagonal holds the pairs of the point's row by symmetry) and leaves the row left of the diagonal
+    /// stale: these points, copied over by SyncStaleRows before the lower triangles are next read.
+    Eigen::VectorXi stale_rows;
+    int stale_count = 0;
+    Eigen::VectorXi row_is_stale;  ///< 1 for the points in stale_rows.
+    /// When FitChangedPoint last wrote each point's column (0: not since construction); the pair (i, j) is
+    /// current in the column of the later one.
+    Eigen::Matrix<std::int64_t, Eigen::Dynamic, 1> column_stamps;
+    std::int64_t last_stamp = 0;
   };
 
   const FitSlot& Current() const { return slots_[current_]; }
@@ -172,8 +182,11 @@ class SquaredExponentialGp {
   void CheckFitArguments(const Eigen::Ref<const Eigen::MatrixXd>& squared_distances,
                          const Eigen::Ref<const Eigen::VectorXd>& targets, const GpHyperparameters& theta) const;
   /// Row `s` of L from row `s` of K (forward substitution with the leading s x s factor); returns the
-  /// remaining pivot K(s, s) - |L(s, 0:s)|^2 (not yet square-rooted).
-  double FactorRow(Eigen::Index s, FitSlot& slot);
+  /// remaining pivot K(s, s) - |L(s, 0:s)|^2 (not yet square-rooted). The row's exponentials are read from
+  /// row s left of the diagonal, or with `from_column` from column s above it (FitChangedPoint's copy).
+  double FactorRow(Eigen::Index s, FitSlot& slot, bool from_column = false);
+  /// Copies the stale rows of slot.kernel_exp and slot.distances over from the columns that hold them.
+  static void SyncStaleRows(FitSlot& slot);
   /// Replaces point s of the slot's factor of n points (see FitChangedPoint). With `targets` (not null;
   /// their first s entries those of the slot's previous fit), also completes slot.forward = L^-1 y from its
   /// unchanged first s entries, each column's step as soon as the sweep has finished that column. Returns

@@ -363,6 +363,43 @@ TEST(SquaredExponentialGpTest, ChangedPointFallsBackToAFullFitWhereAnUpdateDoesN
   ExpectEqualsFreshFit(gp, d, y, theta, 1e-12, 2);
 }
 
+TEST(SquaredExponentialGpTest, ChangedPointsInAnyOrderLeaveTheCachesThatAFullFitReads) {
+  // FitChangedPoint writes a point's column of the cached exponentials and distances and leaves its row
+  // stale until a full fit or the gradient reads the lower triangles. Points changed in any order (again,
+  // before, after each other) with nothing read between: the gradient, then a full fit at the same
+  // hyperparameters that changes one more point (reusing what the caches say is unchanged), and one at a
+  // new length scale, each against a fit by a new object.
+  constexpr int kCapacity = 20;
+  std::mt19937 rng(43);
+  Eigen::MatrixXd x = RandomInputs(4, kCapacity, rng);
+  Eigen::VectorXd y = SmoothTargets(x, rng, 0.05);
+  Eigen::MatrixXd d(kCapacity, kCapacity);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  SquaredExponentialGp gp(kCapacity);
+  GpHyperparameters theta{0.1, 1.0, 1.0};
+  ASSERT_TRUE(gp.Fit(d, y, theta));
+  for (const int point : {9, 2, 15, 9, 0, 19, 2, 10}) {
+    x.col(point) = RandomInputs(4, 1, rng);
+    y(point) += 0.2;
+    SquaredExponentialGp::ComputeSquaredDistances(x, d);
+    ASSERT_TRUE(gp.FitChangedPoint(d, y, theta, point)) << "point " << point;
+  }
+  EXPECT_EQ(gp.factor_updates(), 8);
+  ExpectEqualsFreshFit(gp, d, y, theta, 1e-11, 0);  // includes the gradient
+  x.col(4) = RandomInputs(4, 1, rng);
+  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  ASSERT_TRUE(gp.Fit(d, y, theta));
+  ExpectEqualsFreshFit(gp, d, y, theta, 1e-11, 1);
+  for (const int point : {12, 3}) {
+    x.col(point) = RandomInputs(4, 1, rng);
+    SquaredExponentialGp::ComputeSquaredDistances(x, d);
+    ASSERT_TRUE(gp.FitChangedPoint(d, y, theta, point)) << "point " << point;
+  }
+  theta.length_scale = 1.4;
+  ASSERT_TRUE(gp.Fit(d, y, theta));
+  ExpectEqualsFreshFit(gp, d, y, theta, 1e-11, 2);
+}
+
 TEST(SquaredExponentialGpTest, GradientKeepsItsDigitsWhenTheSignalIsFarBelowTheNoise) {
   // sigma_f^2 << sigma_y^2: the sigma_f term is a sum of small entries, not a difference of nearly equal
   // totals (which lost 3.4% at (1e3, 1e-4)). Checked against the long double reference, with the other
