@@ -474,9 +474,8 @@ bool SquaredExponentialGp::FinishFitFromForward(const Eigen::Ref<const Eigen::Ve
   return true;
 }
 
-double SquaredExponentialGp::LogLikelihoodWithJitter(const FitSlot& slot,
-                                                     const Eigen::Ref<const Eigen::VectorXd>& targets, double jitter,
-                                                     const char* caller) {
+double SquaredExponentialGp::LogLikelihoodWithJitter(FitSlot& slot, const Eigen::Ref<const Eigen::VectorXd>& targets,
+                                                     double jitter, const char* caller) {
   const Eigen::Index n = slot.size;
   if (n == 0) throw std::logic_error(std::string("SquaredExponentialGp::") + caller + ": no successful fit");
   if (targets.size() != n) {
@@ -489,6 +488,7 @@ double SquaredExponentialGp::LogLikelihoodWithJitter(const FitSlot& slot,
   }
   if (jitter == slot.jitter) return LogLikelihoodFromFactor(slot.data_fit, slot.factor.topLeftCorner(n, n));
   // The fit's kernel (its exponentials are current) with the other jitter, factorised in scratch.
+  SyncStaleRows(slot);
   FormKernel(n, jitter, 0, slot, inverse_);
   auto factor = inverse_.topLeftCorner(n, n);
   if (!CholeskyInPlace(factor)) return -std::numeric_limits<double>::infinity();
@@ -503,7 +503,7 @@ double SquaredExponentialGp::LogLikelihoodWithJitter(const FitSlot& slot,
 
 double SquaredExponentialGp::LogMarginalLikelihoodWithJitter(const Eigen::Ref<const Eigen::VectorXd>& targets,
                                                              double jitter) {
-  return LogLikelihoodWithJitter(Current(), targets, jitter, "LogMarginalLikelihoodWithJitter");
+  return LogLikelihoodWithJitter(slots_[current_], targets, jitter, "LogMarginalLikelihoodWithJitter");
 }
 
 double SquaredExponentialGp::CheckpointLogMarginalLikelihoodWithJitter(const Eigen::Ref<const Eigen::VectorXd>& targets,

@@ -193,7 +193,7 @@ class SquaredExponentialGp {
   /// false if the update loses positive definiteness (the factor and slot.forward are then unspecified).
   bool UpdateFactorForChangedPoint(Eigen::Index n, Eigen::Index s, FitSlot& slot, const double* targets);
   /// LogMarginalLikelihoodWithJitter of `slot` (`caller` names the public method in errors).
-  double LogLikelihoodWithJitter(const FitSlot& slot, const Eigen::Ref<const Eigen::VectorXd>& targets, double jitter,
+  double LogLikelihoodWithJitter(FitSlot& slot, const Eigen::Ref<const Eigen::VectorXd>& targets, double jitter,
                                  const char* caller);
   /// z = L^-1 y by forward substitution, then FinishFitFromForward.
   bool FinishFit(const Eigen::Ref<const Eigen::VectorXd>& targets, double jitter, FitSlot& slot);

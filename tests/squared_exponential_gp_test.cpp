@@ -385,6 +385,13 @@ TEST(SquaredExponentialGpTest, ChangedPointsInAnyOrderLeaveTheCachesThatAFullFit
     ASSERT_TRUE(gp.FitChangedPoint(d, y, theta, point)) << "point " << point;
   }
   EXPECT_EQ(gp.factor_updates(), 8);
+  {
+    // The likelihood at another jitter refactorises the cached kernel: the first reader here.
+    SquaredExponentialGp fresh(kCapacity);
+    ASSERT_TRUE(fresh.Fit(d, y, theta));
+    const double expected = fresh.LogMarginalLikelihoodWithJitter(y, 1e-3);
+    EXPECT_NEAR(gp.LogMarginalLikelihoodWithJitter(y, 1e-3), expected, 1e-11 * std::abs(expected));
+  }
   ExpectEqualsFreshFit(gp, d, y, theta, 1e-11, 0);  // includes the gradient
   x.col(4) = RandomInputs(4, 1, rng);
   SquaredExponentialGp::ComputeSquaredDistances(x, d);
