@@ -347,17 +347,28 @@ __attribute__((always_inline)) inline void AccumulateProduct(const double* a, st
   }
 }
 
-// Entry points, one per width.
-template <bool kForward>
-void RotateBaseline(double* column, double* w, double* d, double* forward, double forward_pivot, std::ptrdiff_t count,
-                    const PlaneRotation& update, const PlaneRotation& downdate, const double* next) {
-  Rotate<Lanes2, kForward>(column, w, d, forward, forward_pivot, count, update, downdate, next);
-}
-template <bool kForward>
-void RotatePairBaseline(double* first, double* second, double* w, double* d, double* forward, std::ptrdiff_t count,
-                        const ColumnRotation& a, const ColumnRotation& b, const double* next_first,
-                        const double* next_second) {
-  RotatePair<Lanes2, kForward>(first, second, w, d, forward, count, a, b, next_first, next_second);
+// Entry points, one per width. The two rotation sweeps, as types that DispatchRotation instantiates per
+// width and per kForward.
+struct OneColumnSweep {
+  template <typename V, bool kForward>
+  __attribute__((always_inline)) static void Run(double* column, double* w, double* d, double* forward,
+                                                 double forward_pivot, std::ptrdiff_t count,
+                                                 const PlaneRotation& update, const PlaneRotation& downdate,
+                                                 const double* next) {
+    Rotate<V, kForward>(column, w, d, forward, forward_pivot, count, update, downdate, next);
+  }
+};
+struct TwoColumnSweep {
+  template <typename V, bool kForward>
+  __attribute__((always_inline)) static void Run(double* first, double* second, double* w, double* d, double* forward,
+                                                 std::ptrdiff_t count, const ColumnRotation& a, const ColumnRotation& b,
+                                                 const double* next_first, const double* next_second) {
+    RotatePair<V, kForward>(first, second, w, d, forward, count, a, b, next_first, next_second);
+  }
+};
+template <typename Sweep, bool kForward, typename... Args>
+void RunBaseline(const Args&... args) {
+  Sweep::template Run<Lanes2, kForward>(args...);
 }
 void SubtractTwoProductsBaseline(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
                                  const double* x, const double* y, double* u, double* v) {
@@ -374,18 +385,9 @@ void SubtractPanelProductBaseline(const double* a, std::ptrdiff_t stride, std::p
 }
 
 #if defined(IDLEARN_FACTOR_KERNELS_AVX2)
-template <bool kForward>
-__attribute__((target("avx2"))) void RotateAvx2(double* column, double* w, double* d, double* forward,
-                                                double forward_pivot, std::ptrdiff_t count, const PlaneRotation& update,
-                                                const PlaneRotation& downdate, const double* next) {
-  Rotate<Lanes4, kForward>(column, w, d, forward, forward_pivot, count, update, downdate, next);
-}
-template <bool kForward>
-__attribute__((target("avx2"))) void RotatePairAvx2(double* first, double* second, double* w, double* d,
-                                                    double* forward, std::ptrdiff_t count, const ColumnRotation& a,
-                                                    const ColumnRotation& b, const double* next_first,
-                                                    const double* next_second) {
-  RotatePair<Lanes4, kForward>(first, second, w, d, forward, count, a, b, next_first, next_second);
+template <typename Sweep, bool kForward, typename... Args>
+__attribute__((target("avx2"))) void RunAvx2(const Args&... args) {
+  Sweep::template Run<Lanes4, kForward>(args...);
 }
 __attribute__((target("avx2"))) void SubtractTwoProductsAvx2(const double* a, std::ptrdiff_t stride,
                                                              std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
@@ -406,55 +408,36 @@ __attribute__((target("avx2"))) void SubtractPanelProductAvx2(const double* a, s
 #endif
 #pragma GCC diagnostic pop
 
-}  // namespace
-
-void RotateBelowDiagonal(double* column, double* w, double* d, double* forward, double forward_pivot,
-                         std::ptrdiff_t count, const PlaneRotation& update, const PlaneRotation& downdate,
-                         const double* next, KernelIsa isa) {
+/// Runs `Sweep` on `args` at the width `isa` selects; `forward` says whether it updates z (its z pointer is
+/// not null).
+template <typename Sweep, typename... Args>
+void DispatchRotation(KernelIsa isa, bool forward, const Args&... args) {
 #if defined(IDLEARN_FACTOR_KERNELS_AVX2)
   if (UseAvx2(isa)) {
-    if (forward != nullptr) {
-      RotateAvx2<true>(column, w, d, forward, forward_pivot, count, update, downdate, next);
-    } else {
-      RotateAvx2<false>(column, w, d, forward, forward_pivot, count, update, downdate, next);
-    }
+    forward ? RunAvx2<Sweep, true>(args...) : RunAvx2<Sweep, false>(args...);
     return;
   }
 #else
   (void)isa;
 #endif
-  if (forward != nullptr) {
-    RotateBaseline<true>(column, w, d, forward, forward_pivot, count, update, downdate, next);
-  } else {
-    RotateBaseline<false>(column, w, d, forward, forward_pivot, count, update, downdate, next);
-  }
+  forward ? RunBaseline<Sweep, true>(args...) : RunBaseline<Sweep, false>(args...);
+}
+
+}  // namespace
+
+void RotateBelowDiagonal(double* column, double* w, double* d, double* forward, double forward_pivot,
+                         std::ptrdiff_t count, const PlaneRotation& update, const PlaneRotation& downdate,
+                         const double* next, KernelIsa isa) {
+  DispatchRotation<OneColumnSweep>(isa, forward != nullptr, column, w, d, forward, forward_pivot, count, update,
+                                   downdate, next);
 }
 
 void RotateTwoColumnsBelowDiagonal(double* first, double* second, double* w, double* d, double* forward,
                                    std::ptrdiff_t count, const ColumnRotation& first_rotation,
                                    const ColumnRotation& second_rotation, const double* next_first,
                                    const double* next_second, KernelIsa isa) {
-#if defined(IDLEARN_FACTOR_KERNELS_AVX2)
-  if (UseAvx2(isa)) {
-    if (forward != nullptr) {
-      RotatePairAvx2<true>(first, second, w, d, forward, count, first_rotation, second_rotation, next_first,
-                           next_second);
-    } else {
-      RotatePairAvx2<false>(first, second, w, d, forward, count, first_rotation, second_rotation, next_first,
-                            next_second);
-    }
-    return;
-  }
-#else
-  (void)isa;
-#endif
-  if (forward != nullptr) {
-    RotatePairBaseline<true>(first, second, w, d, forward, count, first_rotation, second_rotation, next_first,
-                             next_second);
-  } else {
-    RotatePairBaseline<false>(first, second, w, d, forward, count, first_rotation, second_rotation, next_first,
-                              next_second);
-  }
+  DispatchRotation<TwoColumnSweep>(isa, forward != nullptr, first, second, w, d, forward, count, first_rotation,
+                                   second_rotation, next_first, next_second);
 }
 
 void SolveLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t n, double* x, KernelIsa isa) {

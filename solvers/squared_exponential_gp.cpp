@@ -410,7 +410,7 @@ bool SquaredExponentialGp::FitChangedPoint(const Eigen::Ref<const Eigen::MatrixX
   const double scale = slot.exp_scale;
   // Row s left of the diagonal goes into column s above it (the same pairs, one contiguous column instead of
   // a cache line per entry); the row itself is marked stale and copied over before the lower triangles are
-  // next read (a full fit or the gradient).
+  // next read (a full fit, the gradient, the likelihood at another jitter).
   double* exps = slot.kernel_exp.col(s).data();
   double* distance_column = slot.distances.col(s).data();
   for (Eigen::Index c = 0; c < s; ++c) {
@@ -488,8 +488,7 @@ double SquaredExponentialGp::LogLikelihoodWithJitter(FitSlot& slot, const Eigen:
   }
   if (jitter == slot.jitter) return LogLikelihoodFromFactor(slot.data_fit, slot.factor.topLeftCorner(n, n));
   // The fit's kernel (its exponentials are current) with the other jitter, factorised in scratch.
-  SyncStaleRows(slot);
-  FormKernel(n, jitter, 0, slot, inverse_);
+  FormKernel(n, jitter, 0, WithCurrentLowerTriangles(slot), inverse_);
   auto factor = inverse_.topLeftCorner(n, n);
   if (!CholeskyInPlace(factor)) return -std::numeric_limits<double>::infinity();
   auto alpha = scratch_.head(n);
@@ -515,8 +514,7 @@ double SquaredExponentialGp::CheckpointLogMarginalLikelihoodWithJitter(const Eig
 }
 
 Eigen::Vector3d SquaredExponentialGp::LogLikelihoodGradient() {
-  SyncStaleRows(slots_[current_]);
-  const FitSlot& slot = Current();
+  const FitSlot& slot = WithCurrentLowerTriangles(slots_[current_]);
   const Eigen::Index n = slot.size;
   if (n == 0) throw std::logic_error("SquaredExponentialGp::LogLikelihoodGradient: no successful fit");
   const auto alpha = slot.alpha.head(n);

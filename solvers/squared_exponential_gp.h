@@ -160,7 +160,9 @@ class SquaredExponentialGp {
     int updates_since_factorisation = 0;  ///< O(n^2) factor updates since the last full factorisation.
     /// FitChangedPoint writes a point's whole column of kernel_exp and distances (contiguous; the part above
     /// the diagonal holds the pairs of the point's row by symmetry) and leaves the row left of the diagonal
-    /// stale: these points, copied over by SyncStaleRows before the lower triangles are next read.
+    /// stale: these points, copied over by SyncStaleRows before the lower triangles are next read (by a full
+    /// fit's RefreshKernelExp, or through WithCurrentLowerTriangles by the gradient and by the likelihood at
+    /// another jitter).
     Eigen::VectorXi stale_rows;
     int stale_count = 0;
     Eigen::VectorXi row_is_stale;  ///< 1 for the points in stale_rows.
@@ -187,6 +189,12 @@ class SquaredExponentialGp {
   double FactorRow(Eigen::Index s, FitSlot& slot, bool from_column = false);
   /// Copies the stale rows of slot.kernel_exp and slot.distances over from the columns that hold them.
   static void SyncStaleRows(FitSlot& slot);
+  /// `slot` with current lower triangles of kernel_exp and distances (SyncStaleRows first): how the readers
+  /// of those triangles (the gradient, the likelihood at another jitter) reach a slot.
+  static const FitSlot& WithCurrentLowerTriangles(FitSlot& slot) {
+    SyncStaleRows(slot);
+    return slot;
+  }
   /// Replaces point s of the slot's factor of n points (see FitChangedPoint). With `targets` (not null;
   /// their first s entries those of the slot's previous fit), also completes slot.forward = L^-1 y from its
   /// unchanged first s entries, each column's step as soon as the sweep has finished that column. Returns

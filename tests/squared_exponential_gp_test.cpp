@@ -306,25 +306,40 @@ TEST(SquaredExponentialGpTest, ChangedPointUpdatesMatchFreshFitsOverLongChains) 
   EXPECT_EQ(gp.jitter_recoveries(), 0);
 }
 
+/// A random window of n points with smooth targets (noise 0.05) and its squared distances, kept current as
+/// points move.
+struct RandomWindow {
+  RandomWindow(int dimension, int n, unsigned seed)
+      : rng(seed), x(RandomInputs(dimension, n, rng)), y(SmoothTargets(x, rng, 0.05)), d(n, n) {
+    SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  }
+  /// Draws a new input for `point` and recomputes d.
+  void MovePoint(int point) {
+    x.col(point) = RandomInputs(static_cast<int>(x.rows()), 1, rng);
+    SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  }
+  std::mt19937 rng;
+  Eigen::MatrixXd x;
+  Eigen::VectorXd y;
+  Eigen::MatrixXd d;
+};
+
 TEST(SquaredExponentialGpTest, ChangedPointUpdatesMatchFreshFitsWhenOtherTargetsChangeToo) {
   // The update keeps z = L^-1 y's entries before the changed point only while y keeps them: a target
   // changed before the point (z recomputed), after it (z of the new y), or at it alone (z kept).
   constexpr int kCapacity = 20;
-  std::mt19937 rng(37);
-  Eigen::MatrixXd x = RandomInputs(4, kCapacity, rng);
-  Eigen::VectorXd y = SmoothTargets(x, rng, 0.05);
-  Eigen::MatrixXd d(kCapacity, kCapacity);
-  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  RandomWindow window(4, kCapacity, 37);
+  const Eigen::MatrixXd& d = window.d;
+  Eigen::VectorXd& y = window.y;
   SquaredExponentialGp gp(kCapacity);
   const GpHyperparameters theta{0.1, 1.0, 1.0};
   ASSERT_TRUE(gp.Fit(d, y, theta));
   const std::vector<std::pair<int, int>> changes = {{9, 9}, {9, 2}, {9, 15}, {0, 0}, {0, 19}, {19, 19}, {19, 4}};
   int case_index = 0;
   for (const auto& [point, other] : changes) {
-    x.col(point) = RandomInputs(4, 1, rng);
+    window.MovePoint(point);
     y(point) += 0.3;
     y(other) -= 0.7;  // == point: only the replaced point's target changes
-    SquaredExponentialGp::ComputeSquaredDistances(x, d);
     const std::int64_t updates_before = gp.factor_updates();
     ASSERT_TRUE(gp.FitChangedPoint(d, y, theta, point));
     EXPECT_EQ(gp.factor_updates(), updates_before + 1) << "case " << case_index;
@@ -334,30 +349,25 @@ TEST(SquaredExponentialGpTest, ChangedPointUpdatesMatchFreshFitsWhenOtherTargets
 
 TEST(SquaredExponentialGpTest, ChangedPointFallsBackToAFullFitWhereAnUpdateDoesNotApply) {
   constexpr int kCapacity = 12;
-  std::mt19937 rng(31);
-  Eigen::MatrixXd x = RandomInputs(3, kCapacity, rng);
-  const Eigen::VectorXd y = SmoothTargets(x, rng, 0.05);
-  Eigen::MatrixXd d(kCapacity, kCapacity);
-  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  RandomWindow window(3, kCapacity, 31);
+  const Eigen::MatrixXd& d = window.d;
+  const Eigen::VectorXd& y = window.y;
   SquaredExponentialGp gp(kCapacity);
   GpHyperparameters theta{0.1, 1.0, 1.0};
   ASSERT_TRUE(gp.FitChangedPoint(d, y, theta, 3));  // no fit yet
   EXPECT_EQ(gp.factor_updates(), 0);
-  x.col(3) = RandomInputs(3, 1, rng);
-  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  window.MovePoint(3);
   theta.length_scale = 1.3;  // other hyperparameters
   ASSERT_TRUE(gp.FitChangedPoint(d, y, theta, 3));
   EXPECT_EQ(gp.factor_updates(), 0);
   ExpectEqualsFreshFit(gp, d, y, theta, 1e-12, 0);
-  x.col(5) = RandomInputs(3, 1, rng);
-  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  window.MovePoint(5);
   gp.SaveCheckpoint();  // the fit goes to the other slot, which holds no fit of this window
   ASSERT_TRUE(gp.FitChangedPoint(d, y, theta, 5));
   EXPECT_EQ(gp.factor_updates(), 0);
   ExpectEqualsFreshFit(gp, d, y, theta, 1e-12, 1);
   gp.DiscardCheckpoint();
-  x.col(7) = RandomInputs(3, 1, rng);
-  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  window.MovePoint(7);
   ASSERT_TRUE(gp.FitChangedPoint(d, y, theta, 7));  // now it applies
   EXPECT_EQ(gp.factor_updates(), 1);
   ExpectEqualsFreshFit(gp, d, y, theta, 1e-12, 2);
@@ -370,18 +380,15 @@ TEST(SquaredExponentialGpTest, ChangedPointsInAnyOrderLeaveTheCachesThatAFullFit
   // hyperparameters that changes one more point (reusing what the caches say is unchanged), and one at a
   // new length scale, each against a fit by a new object.
   constexpr int kCapacity = 20;
-  std::mt19937 rng(43);
-  Eigen::MatrixXd x = RandomInputs(4, kCapacity, rng);
-  Eigen::VectorXd y = SmoothTargets(x, rng, 0.05);
-  Eigen::MatrixXd d(kCapacity, kCapacity);
-  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  RandomWindow window(4, kCapacity, 43);
+  const Eigen::MatrixXd& d = window.d;
+  Eigen::VectorXd& y = window.y;
   SquaredExponentialGp gp(kCapacity);
   GpHyperparameters theta{0.1, 1.0, 1.0};
   ASSERT_TRUE(gp.Fit(d, y, theta));
   for (const int point : {9, 2, 15, 9, 0, 19, 2, 10}) {
-    x.col(point) = RandomInputs(4, 1, rng);
+    window.MovePoint(point);
     y(point) += 0.2;
-    SquaredExponentialGp::ComputeSquaredDistances(x, d);
     ASSERT_TRUE(gp.FitChangedPoint(d, y, theta, point)) << "point " << point;
   }
   EXPECT_EQ(gp.factor_updates(), 8);
@@ -393,13 +400,11 @@ TEST(SquaredExponentialGpTest, ChangedPointsInAnyOrderLeaveTheCachesThatAFullFit
     EXPECT_NEAR(gp.LogMarginalLikelihoodWithJitter(y, 1e-3), expected, 1e-11 * std::abs(expected));
   }
   ExpectEqualsFreshFit(gp, d, y, theta, 1e-11, 0);  // includes the gradient
-  x.col(4) = RandomInputs(4, 1, rng);
-  SquaredExponentialGp::ComputeSquaredDistances(x, d);
+  window.MovePoint(4);
   ASSERT_TRUE(gp.Fit(d, y, theta));
   ExpectEqualsFreshFit(gp, d, y, theta, 1e-11, 1);
   for (const int point : {12, 3}) {
-    x.col(point) = RandomInputs(4, 1, rng);
-    SquaredExponentialGp::ComputeSquaredDistances(x, d);
+    window.MovePoint(point);
     ASSERT_TRUE(gp.FitChangedPoint(d, y, theta, point)) << "point " << point;
   }
   theta.length_scale = 1.4;
