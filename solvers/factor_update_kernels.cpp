@@ -14,13 +14,16 @@
 namespace idlearn {
 namespace {
 
-// The kernels are written once over GCC/Clang vector types of 2 (SSE2) and 4 (AVX2) doubles; the AVX2
-// entry points (target "avx2", which enables no FMA) inline the same templates at 4 lanes. Each lane does
-// the scalar loop's operations in its order, so every width gives the scalar loop's bits.
+// The kernels are written once over GCC/Clang vector types of 2 (SSE2), 4 (AVX2) and 8 (AVX-512) doubles;
+// the AVX2 and AVX-512 entry points (targets "avx2" and "avx512f") inline the same templates at 4 and 8
+// lanes. Each lane does the scalar loop's operations in its order, so every width gives the scalar loop's
+// bits. "avx512f" implies FMA, so this file is compiled without contraction (-ffp-contract=off, see
+// CMakeLists.txt): a * b + c stays a multiply and an add on every path.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"  // 32-byte vectors in default-target helpers: always inlined
 typedef double Lanes2 __attribute__((vector_size(16)));
 typedef double Lanes4 __attribute__((vector_size(32)));
+typedef double Lanes8 __attribute__((vector_size(64)));
 
 template <typename V>
 constexpr std::ptrdiff_t kLanes = static_cast<std::ptrdiff_t>(sizeof(V) / sizeof(double));
@@ -389,6 +392,10 @@ template <typename Sweep, bool kForward, typename... Args>
 __attribute__((target("avx2"))) void RunAvx2(const Args&... args) {
   Sweep::template Run<Lanes4, kForward>(args...);
 }
+template <typename Sweep, bool kForward, typename... Args>
+__attribute__((target("avx512f"))) void RunAvx512(const Args&... args) {
+  Sweep::template Run<Lanes8, kForward>(args...);
+}
 __attribute__((target("avx2"))) void SubtractTwoProductsAvx2(const double* a, std::ptrdiff_t stride,
                                                              std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
                                                              const double* y, double* u, double* v) {
@@ -405,6 +412,23 @@ __attribute__((target("avx2"))) void SubtractPanelProductAvx2(const double* a, s
                                                               double* res, std::ptrdiff_t ahead) {
   SubtractPanelProduct<Lanes4>(a, stride, rows, cols, x, res, ahead);
 }
+__attribute__((target("avx512f"))) void SubtractTwoProductsAvx512(const double* a, std::ptrdiff_t stride,
+                                                                  std::ptrdiff_t rows, std::ptrdiff_t cols,
+                                                                  const double* x, const double* y, double* u,
+                                                                  double* v) {
+  SubtractTwoProductsLanes<Lanes8>(a, stride, rows, cols, x, y, u, v);
+}
+template <Accumulate kMode>
+__attribute__((target("avx512f"))) void AccumulateProductAvx512(const double* a, std::ptrdiff_t stride,
+                                                                std::ptrdiff_t rows, std::ptrdiff_t cols,
+                                                                const double* x, std::ptrdiff_t x_stride, double* res) {
+  AccumulateProduct<Lanes8, kMode>(a, stride, rows, cols, x, x_stride, res);
+}
+__attribute__((target("avx512f"))) void SubtractPanelProductAvx512(const double* a, std::ptrdiff_t stride,
+                                                                   std::ptrdiff_t rows, std::ptrdiff_t cols,
+                                                                   const double* x, double* res, std::ptrdiff_t ahead) {
+  SubtractPanelProduct<Lanes8>(a, stride, rows, cols, x, res, ahead);
+}
 #endif
 #pragma GCC diagnostic pop
 
@@ -413,6 +437,10 @@ __attribute__((target("avx2"))) void SubtractPanelProductAvx2(const double* a, s
 template <typename Sweep, typename... Args>
 void DispatchRotation(KernelIsa isa, bool forward, const Args&... args) {
 #if defined(IDLEARN_FACTOR_KERNELS_AVX2)
+  if (UseAvx512(isa)) {
+    forward ? RunAvx512<Sweep, true>(args...) : RunAvx512<Sweep, false>(args...);
+    return;
+  }
   if (UseAvx2(isa)) {
     forward ? RunAvx2<Sweep, true>(args...) : RunAvx2<Sweep, false>(args...);
     return;
@@ -441,6 +469,7 @@ void RotateTwoColumnsBelowDiagonal(double* first, double* second, double* w, dou
 }
 
 void SolveLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t n, double* x, KernelIsa isa) {
+  const bool avx512 = UseAvx512(isa);
   const bool avx2 = UseAvx2(isa);
   for (std::ptrdiff_t pi = 0; pi < n; pi += kPanel) {
     const std::ptrdiff_t width = n - pi < kPanel ? n - pi : kPanel;
@@ -459,6 +488,10 @@ void SolveLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t n, double
       const std::ptrdiff_t ahead = end + kPanel <= n ? kPanel * stride : 0;
       const double* a = l + end + pi * stride;
 #if defined(IDLEARN_FACTOR_KERNELS_AVX2)
+      if (avx512) {
+        SubtractPanelProductAvx512(a, stride, rows, width, x + pi, x + end, ahead);
+        continue;
+      }
       if (avx2) {
         SubtractPanelProductAvx2(a, stride, rows, width, x + pi, x + end, ahead);
         continue;
@@ -467,6 +500,7 @@ void SolveLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t n, double
       SubtractPanelProductBaseline(a, stride, rows, width, x + pi, x + end, ahead);
     }
   }
+  (void)avx512;
   (void)avx2;
 }
 
@@ -558,6 +592,10 @@ void SolveTransposedLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t
 void SubtractTwoProducts(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
                          const double* x, const double* y, double* u, double* v, KernelIsa isa) {
 #if defined(IDLEARN_FACTOR_KERNELS_AVX2)
+  if (UseAvx512(isa)) {
+    SubtractTwoProductsAvx512(a, stride, rows, cols, x, y, u, v);
+    return;
+  }
   if (UseAvx2(isa)) {
     SubtractTwoProductsAvx2(a, stride, rows, cols, x, y, u, v);
     return;
@@ -571,6 +609,10 @@ void SubtractTwoProducts(const double* a, std::ptrdiff_t stride, std::ptrdiff_t 
 void SubtractProduct(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
                      std::ptrdiff_t x_stride, double* u, KernelIsa isa) {
 #if defined(IDLEARN_FACTOR_KERNELS_AVX2)
+  if (UseAvx512(isa)) {
+    AccumulateProductAvx512<Accumulate::kSubtract>(a, stride, rows, cols, x, x_stride, u);
+    return;
+  }
   if (UseAvx2(isa)) {
     AccumulateProductAvx2<Accumulate::kSubtract>(a, stride, rows, cols, x, x_stride, u);
     return;
@@ -584,6 +626,10 @@ void SubtractProduct(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows
 void AssignProduct(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
                    double* u, KernelIsa isa) {
 #if defined(IDLEARN_FACTOR_KERNELS_AVX2)
+  if (UseAvx512(isa)) {
+    AccumulateProductAvx512<Accumulate::kAssign>(a, stride, rows, cols, x, 1, u);
+    return;
+  }
   if (UseAvx2(isa)) {
     AccumulateProductAvx2<Accumulate::kAssign>(a, stride, rows, cols, x, 1, u);
     return;

@@ -1,10 +1,10 @@
 #pragma once
 /// @file
 /// The inner loops of SquaredExponentialGp's O(n^2) Cholesky factor update and the matrix-vector products of
-/// its O(n^3) factorisation and gradient, vectorised with SSE2 (the default build) and, where the CPU has it,
-/// with AVX2 chosen at run time. Both paths do the same IEEE operations per entry in the same order (no fused
-/// multiply-add, no reordered sums), so they return the same bits as each other and as the scalar loops and
-/// Eigen expressions they replace.
+/// its O(n^3) factorisation and gradient, vectorised with SSE2 (the default build) and, where the CPU has them,
+/// with AVX2 and (the rotation sweeps, SubtractTwoProducts and SolveLower) AVX-512 chosen at run time. Every
+/// path does the same IEEE operations per entry in the same order (no fused multiply-add, no reordered sums),
+/// so they return the same bits as each other and as the scalar loops and Eigen expressions they replace.
 
 #include <cstddef>
 

@@ -37,6 +37,18 @@ void ScalarRotate(Eigen::VectorXd& column, Eigen::VectorXd& w, Eigen::VectorXd& 
   if (forward != nullptr) *forward -= forward_pivot * column;
 }
 
+TEST(FactorUpdateKernelsTest, IsaChoicesFallBackToNarrowerPathsWhereTheCpuLacksTheWiderOnes) {
+  EXPECT_TRUE(!KernelsUseAvx512() || KernelsUseAvx2());
+  EXPECT_FALSE(UseAvx2(KernelIsa::kBaseline));
+  EXPECT_FALSE(UseAvx512(KernelIsa::kBaseline));
+  EXPECT_FALSE(UseAvx512(KernelIsa::kAvx2));
+  EXPECT_EQ(UseAvx2(KernelIsa::kAvx512), KernelsUseAvx2());
+  EXPECT_EQ(UseAvx512(KernelIsa::kAuto), KernelsUseAvx512());
+  EXPECT_EQ(UseAvx512(KernelIsa::kAvx512), KernelsUseAvx512());
+  const std::string name = KernelIsaName();
+  EXPECT_EQ(name, KernelsUseAvx512() ? "avx512" : KernelsUseAvx2() ? "avx2" : "sse2");
+}
+
 TEST(FactorUpdateKernelsTest, RotationMatchesTheScalarLoopBitwiseOnEveryPath) {
   std::mt19937 rng(7);
   const PlaneRotation update{0.8, 0.6, 1.0 / 0.8};
@@ -47,7 +59,7 @@ TEST(FactorUpdateKernelsTest, RotationMatchesTheScalarLoopBitwiseOnEveryPath) {
     for (const bool with_forward : {false, true}) {
       Eigen::VectorXd ref_column = column, ref_w = w, ref_d = d, ref_forward = forward;
       ScalarRotate(ref_column, ref_w, ref_d, with_forward ? &ref_forward : nullptr, 0.37, update, downdate);
-      for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2}) {
+      for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2, KernelIsa::kAvx512}) {
         Eigen::VectorXd c = column, ww = w, dd = d, f = forward;
         RotateBelowDiagonal(c.data(), ww.data(), dd.data(), with_forward ? f.data() : nullptr, 0.37, count, update,
                             downdate, count > 0 ? next.data() : nullptr, isa);
@@ -74,7 +86,7 @@ TEST(FactorUpdateKernelsTest, TwoColumnRotationMatchesTwoScalarLoopsBitwiseOnEve
       Eigen::VectorXd* ref_f = with_forward ? &ref_forward : nullptr;
       ScalarRotate(ref_a, ref_w, ref_d, ref_f, first.forward_pivot, first.update, first.downdate);
       ScalarRotate(ref_b, ref_w, ref_d, ref_f, second.forward_pivot, second.update, second.downdate);
-      for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2}) {
+      for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2, KernelIsa::kAvx512}) {
         for (const bool with_next : {false, true}) {
           Eigen::VectorXd aa = a, bb = b, ww = w, dd = d, f = forward;
           RotateTwoColumnsBelowDiagonal(aa.data(), bb.data(), ww.data(), dd.data(), with_forward ? f.data() : nullptr,
@@ -108,7 +120,7 @@ TEST(FactorUpdateKernelsTest, TwoProductsMatchEigensProductsBitwise) {
         Eigen::VectorXd ref_u = u0, ref_v = v0;
         ref_u.noalias() -= a * x;
         ref_v.noalias() -= a * y;
-        for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2}) {
+        for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2, KernelIsa::kAvx512}) {
           Eigen::VectorXd u = u0, v = v0;
           SubtractTwoProducts(a.data(), stride, rows, cols, x.data(), y.data(), u.data(), v.data(), isa);
           EXPECT_TRUE(SameBits(u, ref_u)) << "stride " << stride << " cols " << cols << " rows " << rows;
@@ -140,7 +152,7 @@ TEST(FactorUpdateKernelsTest, StridedProductMatchesTheFactorisationsEigenProduct
         Eigen::Ref<Eigen::MatrixXd> reference = reference_storage.topRows(n);
         reference.col(j).tail(below).noalias() -=
             reference.block(j, 0, below, j) * reference.row(j).head(j).transpose();
-        for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2}) {
+        for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2, KernelIsa::kAvx512}) {
           Eigen::MatrixXd result = storage;
           SubtractProduct(result.data() + j, stride, below, j, result.data() + j, stride, result.col(j).data() + j,
                           isa);
@@ -168,7 +180,7 @@ TEST(FactorUpdateKernelsTest, AssignedProductMatchesEigensProductBitwiseOnEveryP
     auto reference = reference_storage.topLeftCorner(below + 1, below + 1);
     auto z = reference.col(0).segment(1, below);
     z.noalias() = reference.block(1, 1, below, below) * l;
-    for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2}) {
+    for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2, KernelIsa::kAvx512}) {
       Eigen::MatrixXd result = inverse_storage;
       AssignProduct(&result(1, 1), result.outerStride(), below, below, l.data(), result.col(0).data() + 1, isa);
       EXPECT_TRUE(SameBits(result.col(0), reference_storage.col(0))) << "below " << below;
@@ -189,7 +201,7 @@ TEST(FactorUpdateKernelsTest, AssignedProductMatchesEigensProductBitwiseOnEveryP
         x(0) = 0.0;
         Eigen::VectorXd reference(rows);
         reference.noalias() = a * x;
-        for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2}) {
+        for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2, KernelIsa::kAvx512}) {
           Eigen::VectorXd u = RandomVector(rows, rng);
           AssignProduct(storage.data(), stride, rows, cols, x.data(), u.data(), isa);
           EXPECT_TRUE(SameBits(u, reference)) << "stride " << stride << " cols " << cols << " rows " << rows;
@@ -212,7 +224,7 @@ TEST(FactorUpdateKernelsTest, LowerSolveMatchesEigensSolveBitwiseOnEveryPath) {
       b(0) = 0.0;  // Eigen skips the column of a zero entry
       Eigen::VectorXd reference = b;
       factor.triangularView<Eigen::Lower>().solveInPlace(reference);
-      for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2}) {
+      for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2, KernelIsa::kAvx512}) {
         Eigen::VectorXd x = b;
         SolveLower(storage.data(), stride, n, x.data(), isa);
         EXPECT_TRUE(SameBits(x, reference)) << "stride " << stride << " n " << n;

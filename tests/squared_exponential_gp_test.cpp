@@ -199,7 +199,7 @@ TEST(SquaredExponentialGpTest, KernelExpArrayFormIsTheScalarsBitwiseOnEveryPathA
         x[at] = edge;
         std::vector<double> expected(n);
         for (int i = 0; i < n; ++i) expected[i] = KernelExp(x[i]);
-        for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2}) {
+        for (const KernelIsa isa : {KernelIsa::kAuto, KernelIsa::kBaseline, KernelIsa::kAvx2, KernelIsa::kAvx512}) {
           std::vector<double> out(n), in_place = x;
           KernelExp(x.data(), out.data(), n, isa);
           KernelExp(in_place.data(), in_place.data(), n, isa);

@@ -27,6 +27,7 @@
 #include "diagrams/kuka/kuka_scenario.h"
 #include "diagrams/planar/planar_config_schema.h"
 #include "diagrams/planar/planar_scenario.h"
+#include "solvers/kernel_isa.h"
 #include "solvers/percentiles.h"
 
 namespace idlearn {
@@ -78,6 +79,7 @@ void AddBuildFields(nlohmann::ordered_json& json) {
 #if defined(__VERSION__)
   json["compiler"] = __VERSION__;
 #endif
+  json["gp_kernels_isa"] = KernelIsaName();  // chosen at run time from this CPU, whatever build_simd says
 }
 
 /// The processor's model name (Linux), empty if unknown.
