@@ -504,6 +504,40 @@ void SolveLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t n, double
   (void)avx2;
 }
 
+namespace {
+
+/// sum_t a[t] b[t] for 1 <= k < kPanel in the order of Eigen 3.4's vectorised sum of a product of two
+/// vectors without direct access (redux, LinearVectorizedTraversal, 2-lane packets from index 0): the
+/// products of entries 0, 1 in one packet, of 2, 3 in a second, entries 4, 5 added to the first; the two
+/// packets added; then the two lanes; then the remaining entry, if any, in order. Below two entries, a plain
+/// sum. The same bits as `(Map(a, k).cwiseProduct(Map(b, k))).sum()`, without its call.
+double PanelDot(const double* a, const double* b, std::ptrdiff_t k) {
+  if (k < 2) return a[0] * b[0];
+  const std::ptrdiff_t packets_end = k & ~std::ptrdiff_t{1};  // entries in whole 2-lane packets
+  double lane0 = a[0] * b[0], lane1 = a[1] * b[1];
+  if (packets_end > 2) {
+    double second0 = a[2] * b[2], second1 = a[3] * b[3];
+    const std::ptrdiff_t pairs_end = k & ~std::ptrdiff_t{3};  // entries in whole pairs of packets
+    for (std::ptrdiff_t t = 4; t < pairs_end; t += 4) {
+      lane0 = lane0 + a[t] * b[t];
+      lane1 = lane1 + a[t + 1] * b[t + 1];
+      second0 = second0 + a[t + 2] * b[t + 2];
+      second1 = second1 + a[t + 3] * b[t + 3];
+    }
+    lane0 = lane0 + second0;
+    lane1 = lane1 + second1;
+    if (packets_end > pairs_end) {
+      lane0 = lane0 + a[pairs_end] * b[pairs_end];
+      lane1 = lane1 + a[pairs_end + 1] * b[pairs_end + 1];
+    }
+  }
+  double sum = lane0 + lane1;
+  for (std::ptrdiff_t t = packets_end; t < k; ++t) sum = sum + a[t] * b[t];
+  return sum;
+}
+
+}  // namespace
+
 void SolveTransposedLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t n, double* x) {
   // L^T, row-major: row i is column i of L.
   const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>, 0,
@@ -580,10 +614,7 @@ void SolveTransposedLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t
     for (std::ptrdiff_t k = 0; k < width; ++k) {
       const std::ptrdiff_t i = pi - k - 1;
       const std::ptrdiff_t s = i + 1;
-      if (k > 0) {
-        x[i] -= (transposed.row(i).segment(s, k).transpose().cwiseProduct(Eigen::Map<const Eigen::VectorXd>(x + s, k)))
-                    .sum();
-      }
+      if (k > 0) x[i] -= PanelDot(l + i * stride + s, x + s, k);
       if (x[i] != 0.0) x[i] /= transposed(i, i);
     }
   }

@@ -1,8 +1,8 @@
 // One 1 kHz tick of the GP error model (prediction, window slide, per-joint hyperparameter step), block level:
 // BM_GpBlockTick runs GaussianProcessErrorModel in a diagram (EvaluateOutputs + ApplyDiscreteUpdates per tick)
 // for 1 joint (inputs D = 3) and 7 joints (the KUKA arm's model, D = 21), windows N in {25, ..., 1000}, in the
-// paper's mode (period:1, every joint's hyperparameter step at every tick) and the amortised mode (period:10,
-// Params::hyperparameter_period_ticks = 10: a joint's step every 10 ticks, an O(N^2) fit update between), for
+// paper's mode (period:1, every joint's hyperparameter step at every tick) and the amortised mode (period:10, 20,
+// 100, Params::hyperparameter_period_ticks: a joint's step every that many ticks, an O(N^2) fit update between), for
 // 7 joints also with the joints spread over a worker pool (workers:2 = Params::worker_threads; real time);
 // BM_GpReferenceTick runs the same ticks through a straightforward implementation of the same algorithm (dense
 // rebuild from the raw inputs, one Eigen LLT per fit, K^-1 by solving against the identity, nothing reused
@@ -49,6 +49,7 @@ using bench::JointSignals;
 using bench::kSignalTickSec;
 using ::idlearn::testing::ReferenceGpErrorModel;
 
+constexpr int kWholeRoundWindow = 200;    // from this N on, an amortised row times N ticks (see registered)
 constexpr int kBlockSteadyTicks = 3;      // untimed ticks after the window is filled (the first refits fully)
 constexpr int kReferenceSteadyTicks = 1;  // the reference reuses nothing: one tick is as any other
 
@@ -261,15 +262,21 @@ const bool registered = [] {
           ->Args({joints, n})
           ->Iterations(ReferenceTicks(joints, n))
           ->Unit(benchmark::kMicrosecond);
-      for (const int period : {1, 10, 20}) {
+      for (const int period : {1, 10, 20, 100}) {
         for (const int workers : {1, 2}) {
           if (joints == 1 && workers > 1) continue;
-          benchmark::RegisterBenchmark("BM_GpBlockTick", BM_GpBlockTick)
-              ->ArgNames({"joints", "N", "period", "workers"})
-              ->Args({joints, n, period, workers})
-              ->MinTime(0.3)
-              ->UseRealTime()
-              ->Unit(benchmark::kMicrosecond);
+          benchmark::internal::Benchmark* block = benchmark::RegisterBenchmark("BM_GpBlockTick", BM_GpBlockTick)
+                                                      ->ArgNames({"joints", "N", "period", "workers"})
+                                                      ->Args({joints, n, period, workers})
+                                                      ->UseRealTime()
+                                                      ->Unit(benchmark::kMicrosecond);
+          // An O(N^2) update costs more the earlier the slot that changes, and the slots go round in N ticks:
+          // the amortised rows with large windows time one whole round (0.3 s would be a few early slots).
+          if (period > 1 && n >= kWholeRoundWindow) {
+            block->Iterations(n);
+          } else {
+            block->MinTime(0.3);
+          }
         }
       }
     }
