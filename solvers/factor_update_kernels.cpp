@@ -17,8 +17,9 @@ namespace {
 // The kernels are written once over GCC/Clang vector types of 2 (SSE2), 4 (AVX2) and 8 (AVX-512) doubles;
 // the AVX2 and AVX-512 entry points (targets "avx2" and "avx512f") inline the same templates at 4 and 8
 // lanes. Each lane does the scalar loop's operations in its order, so every width gives the scalar loop's
-// bits. "avx512f" implies FMA, so this file is compiled without contraction (-ffp-contract=off, see
-// CMakeLists.txt): a * b + c stays a multiply and an add on every path.
+// bits. "avx512f" implies FMA, so in a build without FMA this file is compiled without contraction
+// (-ffp-contract=off, see CMakeLists.txt): a * b + c stays a multiply and an add on every path. A build with
+// FMA everywhere (-march=native) contracts every path alike.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"  // 32-byte vectors in default-target helpers: always inlined
 typedef double Lanes2 __attribute__((vector_size(16)));
