@@ -37,6 +37,17 @@ void ScalarRotate(Eigen::VectorXd& column, Eigen::VectorXd& w, Eigen::VectorXd& 
   if (forward != nullptr) *forward -= forward_pivot * column;
 }
 
+// The kernels reproduce the order in which the default build's Eigen sums (2-lane SSE2 packets, a multiply
+// then an add). A build with wider packets or FMA (-march=native) changes Eigen's own order, so there the
+// comparisons with Eigen cannot be bitwise; the comparisons with the scalar loops still are.
+#if defined(__FMA__)
+constexpr bool kBuildHasFma = true;
+#else
+constexpr bool kBuildHasFma = false;
+#endif
+constexpr bool kEigenSumsInTheDefaultOrder = Eigen::internal::packet_traits<double>::size == 2 && !kBuildHasFma;
+constexpr const char* kEigenSumsInAnotherOrder = "this build's Eigen sums in another order (wider packets or FMA)";
+
 TEST(FactorUpdateKernelsTest, IsaChoicesFallBackToNarrowerPathsWhereTheCpuLacksTheWiderOnes) {
   EXPECT_TRUE(!KernelsUseAvx512() || KernelsUseAvx2());
   EXPECT_FALSE(UseAvx2(KernelIsa::kBaseline));
@@ -106,6 +117,7 @@ TEST(FactorUpdateKernelsTest, TwoColumnRotationMatchesTwoScalarLoopsBitwiseOnEve
 }
 
 TEST(FactorUpdateKernelsTest, TwoProductsMatchEigensProductsBitwise) {
+  if (!kEigenSumsInTheDefaultOrder) GTEST_SKIP() << kEigenSumsInAnotherOrder;
   std::mt19937 rng(11);
   // Column counts below and above Eigen's blocking threshold (128), strides on both sides of 4000 doubles.
   for (const Eigen::Index stride : {700, 5000}) {
@@ -138,6 +150,7 @@ const Eigen::Index kProductRows[] = {2,  3,  4,  5,  6,  7,  8,  9,  15,  16,  1
 const Eigen::Index kProductCols[] = {1, 2, 3, 7, 8, 9, 16, 17, 50, 127, 128, 129, 300};
 
 TEST(FactorUpdateKernelsTest, StridedProductMatchesTheFactorisationsEigenProductBitwiseOnEveryPath) {
+  if (!kEigenSumsInTheDefaultOrder) GTEST_SKIP() << kEigenSumsInAnotherOrder;
   // The left-looking Cholesky step: column j below the diagonal less the rows below j times row j of L.
   std::mt19937 rng(19);
   for (const Eigen::Index stride : {700, 5000}) {
@@ -165,6 +178,7 @@ TEST(FactorUpdateKernelsTest, StridedProductMatchesTheFactorisationsEigenProduct
 }
 
 TEST(FactorUpdateKernelsTest, AssignedProductMatchesEigensProductBitwiseOnEveryPath) {
+  if (!kEigenSumsInTheDefaultOrder) GTEST_SKIP() << kEigenSumsInAnotherOrder;
   std::mt19937 rng(23);
   // The gradient's product: z = Z2 l with Z2 the trailing block of K^-1 (a corner of a larger matrix).
   for (const Eigen::Index below : kProductRows) {
@@ -212,6 +226,7 @@ TEST(FactorUpdateKernelsTest, AssignedProductMatchesEigensProductBitwiseOnEveryP
 }
 
 TEST(FactorUpdateKernelsTest, LowerSolveMatchesEigensSolveBitwiseOnEveryPath) {
+  if (!kEigenSumsInTheDefaultOrder) GTEST_SKIP() << kEigenSumsInAnotherOrder;
   std::mt19937 rng(17);
   for (const Eigen::Index stride : {301, 5000}) {
     for (const Eigen::Index n : {1, 2, 3, 7, 8, 9, 15, 16, 17, 23, 63, 64, 65, 300}) {
@@ -234,6 +249,7 @@ TEST(FactorUpdateKernelsTest, LowerSolveMatchesEigensSolveBitwiseOnEveryPath) {
 }
 
 TEST(FactorUpdateKernelsTest, TransposedSolveMatchesEigensSolveBitwise) {
+  if (!kEigenSumsInTheDefaultOrder) GTEST_SKIP() << kEigenSumsInAnotherOrder;
   std::mt19937 rng(13);
   for (const Eigen::Index stride : {301, 5000}) {
     for (const Eigen::Index n : {1, 2, 3, 7, 8, 9, 15, 16, 17, 63, 64, 65, 300}) {
