@@ -351,10 +351,11 @@ __attribute__((always_inline)) inline void AccumulateProduct(const double* a, st
   }
 }
 
-// Entry points, one per width. The two rotation sweeps, as types that DispatchRotation instantiates per
-// width and per kForward.
+// The kernels as types with one entry point `Run<V>` per vector width; DispatchKernel instantiates it at the
+// width the CPU and the caller's KernelIsa select.
+template <bool kForward>
 struct OneColumnSweep {
-  template <typename V, bool kForward>
+  template <typename V>
   __attribute__((always_inline)) static void Run(double* column, double* w, double* d, double* forward,
                                                  double forward_pivot, std::ptrdiff_t count,
                                                  const PlaneRotation& update, const PlaneRotation& downdate,
@@ -362,94 +363,94 @@ struct OneColumnSweep {
     Rotate<V, kForward>(column, w, d, forward, forward_pivot, count, update, downdate, next);
   }
 };
+template <bool kForward>
 struct TwoColumnSweep {
-  template <typename V, bool kForward>
+  template <typename V>
   __attribute__((always_inline)) static void Run(double* first, double* second, double* w, double* d, double* forward,
                                                  std::ptrdiff_t count, const ColumnRotation& a, const ColumnRotation& b,
                                                  const double* next_first, const double* next_second) {
     RotatePair<V, kForward>(first, second, w, d, forward, count, a, b, next_first, next_second);
   }
 };
-template <typename Sweep, bool kForward, typename... Args>
-void RunBaseline(const Args&... args) {
-  Sweep::template Run<Lanes2, kForward>(args...);
-}
-void SubtractTwoProductsBaseline(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
-                                 const double* x, const double* y, double* u, double* v) {
-  SubtractTwoProductsLanes<Lanes2>(a, stride, rows, cols, x, y, u, v);
-}
+struct TwoProducts {
+  template <typename V>
+  __attribute__((always_inline)) static void Run(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows,
+                                                 std::ptrdiff_t cols, const double* x, const double* y, double* u,
+                                                 double* v) {
+    SubtractTwoProductsLanes<V>(a, stride, rows, cols, x, y, u, v);
+  }
+};
 template <Accumulate kMode>
-void AccumulateProductBaseline(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
-                               const double* x, std::ptrdiff_t x_stride, double* res) {
-  AccumulateProduct<Lanes2, kMode>(a, stride, rows, cols, x, x_stride, res);
-}
-void SubtractPanelProductBaseline(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
-                                  const double* x, double* res, std::ptrdiff_t ahead) {
-  SubtractPanelProduct<Lanes2>(a, stride, rows, cols, x, res, ahead);
-}
+struct Product {
+  template <typename V>
+  __attribute__((always_inline)) static void Run(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows,
+                                                 std::ptrdiff_t cols, const double* x, std::ptrdiff_t x_stride,
+                                                 double* res) {
+    AccumulateProduct<V, kMode>(a, stride, rows, cols, x, x_stride, res);
+  }
+};
+struct PanelProduct {
+  template <typename V>
+  __attribute__((always_inline)) static void Run(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows,
+                                                 std::ptrdiff_t cols, const double* x, double* res,
+                                                 std::ptrdiff_t ahead) {
+    SubtractPanelProduct<V>(a, stride, rows, cols, x, res, ahead);
+  }
+};
 
+template <typename Kernel, typename... Args>
+void RunBaseline(const Args&... args) {
+  Kernel::template Run<Lanes2>(args...);
+}
 #if defined(IDLEARN_FACTOR_KERNELS_AVX2)
-template <typename Sweep, bool kForward, typename... Args>
+template <typename Kernel, typename... Args>
 __attribute__((target("avx2"))) void RunAvx2(const Args&... args) {
-  Sweep::template Run<Lanes4, kForward>(args...);
+  Kernel::template Run<Lanes4>(args...);
 }
-template <typename Sweep, bool kForward, typename... Args>
+template <typename Kernel, typename... Args>
 __attribute__((target("avx512f"))) void RunAvx512(const Args&... args) {
-  Sweep::template Run<Lanes8, kForward>(args...);
-}
-__attribute__((target("avx2"))) void SubtractTwoProductsAvx2(const double* a, std::ptrdiff_t stride,
-                                                             std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
-                                                             const double* y, double* u, double* v) {
-  SubtractTwoProductsLanes<Lanes4>(a, stride, rows, cols, x, y, u, v);
-}
-template <Accumulate kMode>
-__attribute__((target("avx2"))) void AccumulateProductAvx2(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows,
-                                                           std::ptrdiff_t cols, const double* x,
-                                                           std::ptrdiff_t x_stride, double* res) {
-  AccumulateProduct<Lanes4, kMode>(a, stride, rows, cols, x, x_stride, res);
-}
-__attribute__((target("avx2"))) void SubtractPanelProductAvx2(const double* a, std::ptrdiff_t stride,
-                                                              std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
-                                                              double* res, std::ptrdiff_t ahead) {
-  SubtractPanelProduct<Lanes4>(a, stride, rows, cols, x, res, ahead);
-}
-__attribute__((target("avx512f"))) void SubtractTwoProductsAvx512(const double* a, std::ptrdiff_t stride,
-                                                                  std::ptrdiff_t rows, std::ptrdiff_t cols,
-                                                                  const double* x, const double* y, double* u,
-                                                                  double* v) {
-  SubtractTwoProductsLanes<Lanes8>(a, stride, rows, cols, x, y, u, v);
-}
-template <Accumulate kMode>
-__attribute__((target("avx512f"))) void AccumulateProductAvx512(const double* a, std::ptrdiff_t stride,
-                                                                std::ptrdiff_t rows, std::ptrdiff_t cols,
-                                                                const double* x, std::ptrdiff_t x_stride, double* res) {
-  AccumulateProduct<Lanes8, kMode>(a, stride, rows, cols, x, x_stride, res);
-}
-__attribute__((target("avx512f"))) void SubtractPanelProductAvx512(const double* a, std::ptrdiff_t stride,
-                                                                   std::ptrdiff_t rows, std::ptrdiff_t cols,
-                                                                   const double* x, double* res, std::ptrdiff_t ahead) {
-  SubtractPanelProduct<Lanes8>(a, stride, rows, cols, x, res, ahead);
+  Kernel::template Run<Lanes8>(args...);
 }
 #endif
 #pragma GCC diagnostic pop
 
-/// Runs `Sweep` on `args` at the width `isa` selects; `forward` says whether it updates z (its z pointer is
-/// not null).
-template <typename Sweep, typename... Args>
-void DispatchRotation(KernelIsa isa, bool forward, const Args&... args) {
+/// Runs `Kernel` on `args` at the widest width `isa` allows on this CPU.
+template <typename Kernel, typename... Args>
+void DispatchKernel(KernelIsa isa, const Args&... args) {
 #if defined(IDLEARN_FACTOR_KERNELS_AVX2)
   if (UseAvx512(isa)) {
-    forward ? RunAvx512<Sweep, true>(args...) : RunAvx512<Sweep, false>(args...);
+    RunAvx512<Kernel>(args...);
     return;
   }
   if (UseAvx2(isa)) {
-    forward ? RunAvx2<Sweep, true>(args...) : RunAvx2<Sweep, false>(args...);
+    RunAvx2<Kernel>(args...);
     return;
   }
 #else
   (void)isa;
 #endif
-  forward ? RunBaseline<Sweep, true>(args...) : RunBaseline<Sweep, false>(args...);
+  RunBaseline<Kernel>(args...);
+}
+
+/// sum_t a[t] b[t] for 1 <= k < kPanel (= 8) in the order of Eigen 3.4's vectorised sum of a product of two
+/// vectors without direct access (redux, LinearVectorizedTraversal, 2-lane packets from index 0): entries 0, 1
+/// in one packet; from k = 4 entries 2, 3 in a second packet, added to the first, then from k = 6 entries 4, 5
+/// added too; then the two lanes; then the last entry if k is odd. Below two entries a plain product. The same
+/// bits as `(Map(a, k).cwiseProduct(Map(b, k))).sum()`, without its call.
+double PanelDot(const double* a, const double* b, std::ptrdiff_t k) {
+  if (k < 2) return a[0] * b[0];
+  double lane0 = a[0] * b[0], lane1 = a[1] * b[1];
+  if (k >= 4) {
+    lane0 = lane0 + a[2] * b[2];
+    lane1 = lane1 + a[3] * b[3];
+    if (k >= 6) {
+      lane0 = lane0 + a[4] * b[4];
+      lane1 = lane1 + a[5] * b[5];
+    }
+  }
+  double sum = lane0 + lane1;
+  if (k % 2 == 1) sum = sum + a[k - 1] * b[k - 1];
+  return sum;
 }
 
 }  // namespace
@@ -457,21 +458,27 @@ void DispatchRotation(KernelIsa isa, bool forward, const Args&... args) {
 void RotateBelowDiagonal(double* column, double* w, double* d, double* forward, double forward_pivot,
                          std::ptrdiff_t count, const PlaneRotation& update, const PlaneRotation& downdate,
                          const double* next, KernelIsa isa) {
-  DispatchRotation<OneColumnSweep>(isa, forward != nullptr, column, w, d, forward, forward_pivot, count, update,
-                                   downdate, next);
+  if (forward != nullptr) {
+    DispatchKernel<OneColumnSweep<true>>(isa, column, w, d, forward, forward_pivot, count, update, downdate, next);
+  } else {
+    DispatchKernel<OneColumnSweep<false>>(isa, column, w, d, forward, forward_pivot, count, update, downdate, next);
+  }
 }
 
 void RotateTwoColumnsBelowDiagonal(double* first, double* second, double* w, double* d, double* forward,
                                    std::ptrdiff_t count, const ColumnRotation& first_rotation,
                                    const ColumnRotation& second_rotation, const double* next_first,
                                    const double* next_second, KernelIsa isa) {
-  DispatchRotation<TwoColumnSweep>(isa, forward != nullptr, first, second, w, d, forward, count, first_rotation,
-                                   second_rotation, next_first, next_second);
+  if (forward != nullptr) {
+    DispatchKernel<TwoColumnSweep<true>>(isa, first, second, w, d, forward, count, first_rotation, second_rotation,
+                                         next_first, next_second);
+  } else {
+    DispatchKernel<TwoColumnSweep<false>>(isa, first, second, w, d, forward, count, first_rotation, second_rotation,
+                                          next_first, next_second);
+  }
 }
 
 void SolveLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t n, double* x, KernelIsa isa) {
-  const bool avx512 = UseAvx512(isa);
-  const bool avx2 = UseAvx2(isa);
   for (std::ptrdiff_t pi = 0; pi < n; pi += kPanel) {
     const std::ptrdiff_t width = n - pi < kPanel ? n - pi : kPanel;
     const std::ptrdiff_t end = pi + width;
@@ -488,56 +495,10 @@ void SolveLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t n, double
       // The next panel's columns lie kPanel columns on; the last panel prefetches its own (harmless).
       const std::ptrdiff_t ahead = end + kPanel <= n ? kPanel * stride : 0;
       const double* a = l + end + pi * stride;
-#if defined(IDLEARN_FACTOR_KERNELS_AVX2)
-      if (avx512) {
-        SubtractPanelProductAvx512(a, stride, rows, width, x + pi, x + end, ahead);
-        continue;
-      }
-      if (avx2) {
-        SubtractPanelProductAvx2(a, stride, rows, width, x + pi, x + end, ahead);
-        continue;
-      }
-#endif
-      SubtractPanelProductBaseline(a, stride, rows, width, x + pi, x + end, ahead);
+      DispatchKernel<PanelProduct>(isa, a, stride, rows, width, x + pi, x + end, ahead);
     }
   }
-  (void)avx512;
-  (void)avx2;
 }
-
-namespace {
-
-/// sum_t a[t] b[t] for 1 <= k < kPanel in the order of Eigen 3.4's vectorised sum of a product of two
-/// vectors without direct access (redux, LinearVectorizedTraversal, 2-lane packets from index 0): the
-/// products of entries 0, 1 in one packet, of 2, 3 in a second, entries 4, 5 added to the first; the two
-/// packets added; then the two lanes; then the remaining entry, if any, in order. Below two entries, a plain
-/// sum. The same bits as `(Map(a, k).cwiseProduct(Map(b, k))).sum()`, without its call.
-double PanelDot(const double* a, const double* b, std::ptrdiff_t k) {
-  if (k < 2) return a[0] * b[0];
-  const std::ptrdiff_t packets_end = k & ~std::ptrdiff_t{1};  // entries in whole 2-lane packets
-  double lane0 = a[0] * b[0], lane1 = a[1] * b[1];
-  if (packets_end > 2) {
-    double second0 = a[2] * b[2], second1 = a[3] * b[3];
-    const std::ptrdiff_t pairs_end = k & ~std::ptrdiff_t{3};  // entries in whole pairs of packets
-    for (std::ptrdiff_t t = 4; t < pairs_end; t += 4) {
-      lane0 = lane0 + a[t] * b[t];
-      lane1 = lane1 + a[t + 1] * b[t + 1];
-      second0 = second0 + a[t + 2] * b[t + 2];
-      second1 = second1 + a[t + 3] * b[t + 3];
-    }
-    lane0 = lane0 + second0;
-    lane1 = lane1 + second1;
-    if (packets_end > pairs_end) {
-      lane0 = lane0 + a[pairs_end] * b[pairs_end];
-      lane1 = lane1 + a[pairs_end + 1] * b[pairs_end + 1];
-    }
-  }
-  double sum = lane0 + lane1;
-  for (std::ptrdiff_t t = packets_end; t < k; ++t) sum = sum + a[t] * b[t];
-  return sum;
-}
-
-}  // namespace
 
 void SolveTransposedLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t n, double* x) {
   // L^T, row-major: row i is column i of L.
@@ -623,53 +584,17 @@ void SolveTransposedLower(const double* l, std::ptrdiff_t stride, std::ptrdiff_t
 
 void SubtractTwoProducts(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
                          const double* x, const double* y, double* u, double* v, KernelIsa isa) {
-#if defined(IDLEARN_FACTOR_KERNELS_AVX2)
-  if (UseAvx512(isa)) {
-    SubtractTwoProductsAvx512(a, stride, rows, cols, x, y, u, v);
-    return;
-  }
-  if (UseAvx2(isa)) {
-    SubtractTwoProductsAvx2(a, stride, rows, cols, x, y, u, v);
-    return;
-  }
-#else
-  (void)isa;
-#endif
-  SubtractTwoProductsBaseline(a, stride, rows, cols, x, y, u, v);
+  DispatchKernel<TwoProducts>(isa, a, stride, rows, cols, x, y, u, v);
 }
 
 void SubtractProduct(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
                      std::ptrdiff_t x_stride, double* u, KernelIsa isa) {
-#if defined(IDLEARN_FACTOR_KERNELS_AVX2)
-  if (UseAvx512(isa)) {
-    AccumulateProductAvx512<Accumulate::kSubtract>(a, stride, rows, cols, x, x_stride, u);
-    return;
-  }
-  if (UseAvx2(isa)) {
-    AccumulateProductAvx2<Accumulate::kSubtract>(a, stride, rows, cols, x, x_stride, u);
-    return;
-  }
-#else
-  (void)isa;
-#endif
-  AccumulateProductBaseline<Accumulate::kSubtract>(a, stride, rows, cols, x, x_stride, u);
+  DispatchKernel<Product<Accumulate::kSubtract>>(isa, a, stride, rows, cols, x, x_stride, u);
 }
 
 void AssignProduct(const double* a, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols, const double* x,
                    double* u, KernelIsa isa) {
-#if defined(IDLEARN_FACTOR_KERNELS_AVX2)
-  if (UseAvx512(isa)) {
-    AccumulateProductAvx512<Accumulate::kAssign>(a, stride, rows, cols, x, 1, u);
-    return;
-  }
-  if (UseAvx2(isa)) {
-    AccumulateProductAvx2<Accumulate::kAssign>(a, stride, rows, cols, x, 1, u);
-    return;
-  }
-#else
-  (void)isa;
-#endif
-  AccumulateProductBaseline<Accumulate::kAssign>(a, stride, rows, cols, x, 1, u);
+  DispatchKernel<Product<Accumulate::kAssign>>(isa, a, stride, rows, cols, x, std::ptrdiff_t{1}, u);
 }
 
 }  // namespace idlearn
